@@ -1,0 +1,100 @@
+#pragma once
+/// \file problem.hpp
+/// `Problem`: plant + time + bounds + costs + constraints, immutable once built.
+///
+/// Objective \f$J = \sum_k w_k\, N_k / D_k\f$ where \f$N_k\f$ is either an integral
+/// \f$\int_{t_0}^{t_f} L_k(w(t))\,dt\f$ or an endpoint function \f$\phi_k(e)\f$, and the
+/// normaliser \f$D_k\f$ is 1, the duration \f$t_f - t_0\f$, or a displacement \f$d(e)\f$ (an endpoint
+/// function, e.g. forward travel of the pelvis), as in Moco's goal normalisation.
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "engine/core/variable_info.hpp"
+#include "engine/ocp/plant.hpp"
+
+namespace dynopt {
+
+enum class CostKind { Integral, Endpoint };
+enum class Normalisation { None, Duration, Displacement };
+
+struct CostTerm {
+  std::string name;
+  double weight = 1.0;
+  CostKind kind = CostKind::Integral;
+  PointFunctionPtr fn;  ///< scalar; point layout (Integral) or endpoint layout (Endpoint)
+  Normalisation normalise = Normalisation::None;
+  PointFunctionPtr displacement;  ///< scalar endpoint function, for Normalisation::Displacement
+};
+
+/// lower <= g(w) <= upper at every grid point (equality when lower == upper).
+struct PathConstraint {
+  std::string name;
+  PointFunctionPtr fn;  ///< point layout
+  std::vector<double> lower, upper;
+};
+
+/// lower <= c(e) <= upper on the endpoint input e.
+struct EndpointConstraint {
+  std::string name;
+  PointFunctionPtr fn;  ///< endpoint layout
+  std::vector<double> lower, upper;
+};
+
+/// Initial time is fixed; the final time is fixed when final.lower == final.upper (s).
+struct TimeSpec {
+  double initial = 0.0;
+  Bounds final{1.0, 1.0};
+  double final_guess = std::nan("");
+  bool isFree() const { return !final.isFixed(); }
+  double guess() const {
+    if (!std::isnan(final_guess)) return final_guess;
+    return final.isFixed() ? final.lower : 0.5 * (final.lower + final.upper);
+  }
+};
+
+class Problem {
+ public:
+  PlantPtr plant;
+  TimeSpec time;
+  /// Copies of the plant's variable infos with the problem's bounds applied.
+  std::vector<VariableInfo> states, controls, parameters;
+  std::vector<CostTerm> costs;
+  std::vector<PathConstraint> path_constraints;
+  std::vector<EndpointConstraint> endpoint_constraints;
+
+  PointLayout pointLayout() const { return plant->pointLayout(); }
+  EndpointLayout endpointLayout() const { return plant->endpointLayout(); }
+  int nx() const { return static_cast<int>(states.size()); }
+  int nu() const { return static_cast<int>(controls.size()); }
+  int np() const { return static_cast<int>(parameters.size()); }
+
+  /// Validates sizes and bounds; throws InputError with the offending name.
+  void validate() const;
+};
+
+/// Which part of a variable's bounds a `setBounds` call sets.
+enum class BoundsPart { All, Initial, Final };
+
+/// Builds a Problem from a plant; names and glob patterns are resolved here, once.
+class ProblemBuilder {
+ public:
+  explicit ProblemBuilder(PlantPtr plant);
+  ProblemBuilder& setTime(const TimeSpec& t);
+  /// Applies bounds to every state, control or parameter whose name matches the glob; returns
+  /// the number matched. Throws InputError (with a suggestion) if none match.
+  int setBounds(const std::string& pattern, const Bounds& b, BoundsPart part = BoundsPart::All);
+  /// Sets the initial guess (value, SI) of matching variables.
+  int setGuess(const std::string& pattern, double value);
+  ProblemBuilder& addCost(CostTerm c);
+  ProblemBuilder& addPathConstraint(PathConstraint c);
+  ProblemBuilder& addEndpointConstraint(EndpointConstraint c);
+  /// Validates and returns the problem.
+  Problem build() const;
+  const Problem& current() const { return p_; }
+
+ private:
+  Problem p_;
+};
+
+}  // namespace dynopt

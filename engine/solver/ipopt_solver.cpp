@@ -1,0 +1,253 @@
+#include "engine/solver/ipopt_solver.hpp"
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "engine/core/error.hpp"
+#include "engine/core/timer.hpp"
+
+namespace dynopt {
+
+std::atomic<bool>& stopRequested() {
+  static std::atomic<bool> flag{false};
+  return flag;
+}
+
+const char* toString(SolveStatus s) {
+  switch (s) {
+    case SolveStatus::Converged: return "converged";
+    case SolveStatus::Acceptable: return "converged_acceptable";
+    case SolveStatus::MaxIterations: return "max_iterations";
+    case SolveStatus::Interrupted: return "interrupted";
+    case SolveStatus::WallTime: return "wall_time_limit";
+    case SolveStatus::Infeasible: return "infeasible";
+    case SolveStatus::Failed: return "failed";
+  }
+  return "unknown";
+}
+
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+class Adapter final : public Ipopt::TNLP {
+ public:
+  Adapter(Nlp& nlp, const IpoptOptions& opt, NlpResult& res,
+          const std::function<void(const std::string&)>& sink)
+      : nlp_(nlp), opt_(opt), res_(res), sink_(sink) {}
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h,
+                    IndexStyleEnum& style) override {
+    n = nlp_.numVariables();
+    m = nlp_.numConstraints();
+    nnz_jac = static_cast<Index>(nlp_.jacobianStructure().size());
+    nnz_h = nlp_.hasHessian() ? static_cast<Index>(nlp_.hessianStructure().size()) : 0;
+    style = C_STYLE;
+    return true;
+  }
+  bool get_bounds_info(Index n, Number* xl, Number* xu, Index m, Number* gl,
+                       Number* gu) override {
+    nlp_.bounds(xl, xu, gl, gu);
+    return true;
+  }
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*,
+                          Index, bool init_lambda, Number*) override {
+    if (init_x) nlp_.startPoint(x);
+    return !init_z && !init_lambda;
+  }
+  bool eval_f(Index, const Number* x, bool, Number& f) override {
+    ScopedTimer t(eval_s_);
+    f = nlp_.objective(x);
+    return std::isfinite(f);
+  }
+  bool eval_grad_f(Index n, const Number* x, bool, Number* g) override {
+    ScopedTimer t(eval_s_);
+    nlp_.gradient(x, g);
+    return true;
+  }
+  bool eval_g(Index, const Number* x, bool, Index m, Number* g) override {
+    ScopedTimer t(eval_s_);
+    nlp_.constraints(x, g);
+    for (Index i = 0; i < m; ++i)
+      if (!std::isfinite(g[i])) return false;
+    return true;
+  }
+  bool eval_jac_g(Index, const Number* x, bool, Index, Index nele, Index* iRow, Index* jCol,
+                  Number* values) override {
+    ScopedTimer t(eval_s_);
+    if (!values) {
+      const auto& s = nlp_.jacobianStructure();
+      for (Index k = 0; k < nele; ++k) {
+        iRow[k] = s[k].first;
+        jCol[k] = s[k].second;
+      }
+    } else {
+      nlp_.jacobianValues(x, values);
+    }
+    return true;
+  }
+  bool eval_h(Index, const Number* x, bool, Number sigma, Index, const Number* lambda, bool,
+              Index nele, Index* iRow, Index* jCol, Number* values) override {
+    ScopedTimer t(eval_s_);
+    if (!nlp_.hasHessian()) return false;
+    if (!values) {
+      const auto& s = nlp_.hessianStructure();
+      for (Index k = 0; k < nele; ++k) {
+        iRow[k] = s[k].first;
+        jCol[k] = s[k].second;
+      }
+    } else {
+      nlp_.hessianValues(x, sigma, lambda, values);
+    }
+    return true;
+  }
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number obj, Number inf_pr,
+                             Number inf_du, Number mu, Number, Number, Number, Number, Index,
+                             const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    const double el = clock_.seconds();
+    res_.log.push_back({iter, obj, inf_pr, inf_du, mu, el});
+    if (opt_.progress && sink_) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "  iter %4d  objective % .8e  infeasibility %.2e  dual %.2e  %7.2f s",
+                    iter, obj, inf_pr, inf_du, el);
+      sink_(buf);
+    }
+    if (stopRequested().load()) {
+      interrupted_ = true;
+      return false;
+    }
+    if (opt_.max_wall_time > 0.0 && el > opt_.max_wall_time) {
+      wall_ = true;
+      return false;
+    }
+    return true;
+  }
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*,
+                         const Number*, Index m, const Number*, const Number* lambda,
+                         Number obj, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    res_.z.assign(x, x + n);
+    res_.lambda.assign(lambda, lambda + m);
+    res_.objective = obj;
+  }
+
+  double eval_s_ = 0.0;
+  bool interrupted_ = false, wall_ = false;
+  Stopwatch clock_;
+
+ private:
+  Nlp& nlp_;
+  const IpoptOptions& opt_;
+  NlpResult& res_;
+  const std::function<void(const std::string&)>& sink_;
+};
+
+void setOption(Ipopt::OptionsList& o, const std::string& key, const std::string& value) {
+  bool ok = false;
+  char* end = nullptr;
+  const long iv = std::strtol(value.c_str(), &end, 10);
+  if (end && *end == '\0' && !value.empty()) {
+    ok = o.SetIntegerValue(key, static_cast<Ipopt::Index>(iv));
+    if (!ok) ok = o.SetNumericValue(key, static_cast<double>(iv));
+  } else {
+    const double dv = std::strtod(value.c_str(), &end);
+    if (end && *end == '\0' && !value.empty())
+      ok = o.SetNumericValue(key, dv);
+    else
+      ok = o.SetStringValue(key, value);
+  }
+  if (!ok) throw InputError("Ipopt rejected option " + key + " = " + value);
+}
+
+}  // namespace
+
+NlpResult IpoptSolver::solve(Nlp& nlp) const {
+  NlpResult res;
+  Stopwatch wall;
+  if (opt_.extra.count("linear_solver") && opt_.extra.at("linear_solver") != "mumps")
+    throw InputError("solver.ipopt.linear_solver: only 'mumps' is available in Debian's Ipopt "
+                     "3.11 (the HSL solvers return Invalid_Option or abort the process)");
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->RethrowNonIpoptException(true);
+  auto& o = *app->Options();
+  auto num = [&](const char* k, double v) {
+    if (!o.SetNumericValue(k, v)) throw InputError(std::string("Ipopt rejected option ") + k);
+  };
+  auto in = [&](const char* k, int v) {
+    if (!o.SetIntegerValue(k, v)) throw InputError(std::string("Ipopt rejected option ") + k);
+  };
+  auto str = [&](const char* k, const std::string& v) {
+    if (!o.SetStringValue(k, v))
+      throw InputError(std::string("Ipopt rejected option ") + k + " = " + v);
+  };
+  str("sb", "yes");
+  in("print_level", opt_.print_level);
+  str("linear_solver", "mumps");
+  in("max_iter", opt_.max_iterations);
+  num("tol", opt_.tolerance);
+  num("constr_viol_tol", opt_.constraint_tolerance);
+  num("acceptable_tol", opt_.acceptable_tolerance);
+  str("mu_strategy", opt_.mu_strategy);
+  num("bound_relax_factor", opt_.bound_relax_factor);
+  in("mumps_permuting_scaling", opt_.mumps_permuting_scaling);
+  in("mumps_scaling", opt_.mumps_scaling);
+  in("mumps_pivot_order", opt_.mumps_pivot_order);
+  const bool exact = opt_.hessian == HessianMode::Exact;
+  if (exact && !nlp.hasHessian())
+    throw InputError("solver.hessian: exact is not available for this transcription/plant; "
+                     "use limited_memory");
+  str("hessian_approximation", exact ? "exact" : "limited-memory");
+  in("limited_memory_max_history", opt_.limited_memory_max_history);
+  for (const auto& [k, v] : opt_.extra) setOption(o, k, v);
+  if (app->Initialize("") != Ipopt::Solve_Succeeded)
+    throw InternalError("Ipopt failed to initialise");
+
+  Ipopt::SmartPtr<Adapter> ad = new Adapter(nlp, opt_, res, progress_sink);
+  const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(Ipopt::GetRawPtr(ad));
+  res.ipopt_status = static_cast<int>(st);
+  switch (st) {
+    case Ipopt::Solve_Succeeded: res.status = SolveStatus::Converged; break;
+    case Ipopt::Solved_To_Acceptable_Level: res.status = SolveStatus::Acceptable; break;
+    case Ipopt::Maximum_Iterations_Exceeded: res.status = SolveStatus::MaxIterations; break;
+    case Ipopt::User_Requested_Stop:
+      res.status = ad->wall_ ? SolveStatus::WallTime : SolveStatus::Interrupted;
+      break;
+    case Ipopt::Infeasible_Problem_Detected: res.status = SolveStatus::Infeasible; break;
+    default: res.status = SolveStatus::Failed; break;
+  }
+  static const std::map<int, const char*> msgs = {
+      {0, "Solve_Succeeded"}, {1, "Solved_To_Acceptable_Level"},
+      {2, "Infeasible_Problem_Detected"}, {3, "Search_Direction_Becomes_Too_Small"},
+      {4, "Diverging_Iterates"}, {5, "User_Requested_Stop"}, {6, "Feasible_Point_Found"},
+      {-1, "Maximum_Iterations_Exceeded"}, {-2, "Restoration_Failed"},
+      {-3, "Error_In_Step_Computation"}, {-4, "Maximum_CpuTime_Exceeded"},
+      {-10, "Not_Enough_Degrees_Of_Freedom"}, {-11, "Invalid_Problem_Definition"},
+      {-12, "Invalid_Option"}, {-13, "Invalid_Number_Detected"},
+      {-100, "Unrecoverable_Exception"}, {-101, "NonIpopt_Exception_Thrown"},
+      {-102, "Insufficient_Memory"}, {-199, "Internal_Error"}};
+  const auto it = msgs.find(res.ipopt_status);
+  res.ipopt_message = it != msgs.end() ? it->second : "unknown";
+  if (Ipopt::IsValid(app->Statistics())) {
+    res.iterations = app->Statistics()->IterationCount();
+    Number dinf, cviol, compl_, kkt, sdinf, scviol, scompl, skkt;
+    app->Statistics()->Infeasibilities(sdinf, scviol, scompl, skkt);
+    (void)dinf; (void)cviol; (void)compl_; (void)kkt;
+    res.constraint_violation = scviol;
+  }
+  if (res.z.empty()) {  // Ipopt bailed before finalize_solution: report the start point
+    res.z.resize(nlp.numVariables());
+    nlp.startPoint(res.z.data());
+  }
+  res.nlp_eval_seconds = ad->eval_s_;
+  res.wall_seconds = wall.seconds();
+  return res;
+}
+
+}  // namespace dynopt

@@ -1,0 +1,81 @@
+#pragma once
+/// \file collocation.hpp
+/// Direct collocation of a `Problem` on a uniform mesh of N intervals.
+///
+///  - Trapezoidal: \f$x_{k+1} - x_k - \tfrac{h}{2}(f_k + f_{k+1}) = 0\f$, trapezoidal quadrature
+///    of integral costs (second order).
+///  - Hermite–Simpson, separated form (Hargraves & Paris 1987; as in Moco): midpoint states and
+///    controls are variables, with the Hermite interpolation
+///    \f$x_m - \tfrac12(x_k + x_{k+1}) - \tfrac{h}{8}(f_k - f_{k+1}) = 0\f$ and the Simpson defect
+///    \f$x_{k+1} - x_k - \tfrac{h}{6}(f_k + 4 f_m + f_{k+1}) = 0\f$; Simpson quadrature (fourth
+///    order).
+/// \f$h = (t_f - t_0)/N\f$; with a free final time h is affine in the tf variable.
+/// Controls are either values at every collocation point, or piecewise-linear *control nodes*
+/// shared by all points (the seed paper's parameterisation; first-order hold).
+/// Path constraints are imposed at mesh points. Variables are scaled from their bounds.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/io/trajectory.hpp"
+#include "engine/ocp/problem.hpp"
+#include "engine/transcription/affine_nlp.hpp"
+
+namespace dynopt {
+
+enum class CollocationScheme { Trapezoidal, HermiteSimpson };
+enum class ControlMode { MeshPoints, Nodes };
+
+struct CollocationOptions {
+  CollocationScheme scheme = CollocationScheme::HermiteSimpson;
+  int intervals = 50;                       ///< N, mesh intervals
+  ControlMode controls = ControlMode::MeshPoints;
+  int control_nodes = 16;                   ///< for ControlMode::Nodes (>= 2)
+  bool interpolate_control_midpoints = false;  ///< HS: u_m = (u_k + u_{k+1}) / 2 as constraints
+};
+
+class DirectCollocation {
+ public:
+  DirectCollocation(const Problem& problem, const CollocationOptions& opt);
+
+  AffineNlp& nlp() { return *nlp_; }
+  const Problem& problem() const { return problem_; }
+  const CollocationOptions& options() const { return opt_; }
+
+  /// Grid of collocation points (mesh points and, for Hermite-Simpson, midpoints), as
+  /// normalised times tau in [0, 1].
+  const std::vector<double>& pointTau() const { return tau_; }
+  /// States, controls and parameters at every collocation point.
+  Trajectory unpack(const double* z) const;
+  /// Sets the start point from a trajectory (linear interpolation onto the grid, clamped to
+  /// bounds); missing names keep their default guess.
+  void setGuess(const Trajectory& guess);
+  /// Number of NLP variables / constraints (for `dynopt check`).
+  std::string layoutSummary() const;
+  double finalTime(const double* z) const;
+  /// Largest violation of constraint rows and variable bounds (in the NLP's scaled units:
+  /// defects are divided by their state's scale).
+  double maxViolation(const double* z);
+
+ private:
+  double tf(const double* z) const;
+  Affine timeAt(double tau) const;
+  Affine stepH() const;
+  std::vector<Affine> pointInputs(int point) const;
+  Affine controlExpr(int point, int j) const;
+
+  Problem problem_;
+  CollocationOptions opt_;
+  std::unique_ptr<AffineNlp> nlp_;
+  std::vector<double> tau_;          // per collocation point
+  std::vector<std::vector<int>> xv_;  // state variable ids per point
+  std::vector<std::vector<int>> uv_;  // control variable ids per point (MeshPoints)
+  std::vector<std::vector<int>> nodes_;  // control node variable ids (Nodes)
+  std::vector<int> pv_;
+  int tf_var_ = -1;
+  std::vector<int> mesh_point_;  // point index of mesh point k
+  int mid_stride_ = 1;           // 2 for HS (points interleave mesh and midpoints)
+  std::vector<int> rows_agg_;    // aggregate per constraint row, for maxViolation
+};
+
+}  // namespace dynopt
