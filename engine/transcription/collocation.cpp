@@ -61,8 +61,12 @@ DirectCollocation::DirectCollocation(const Problem& problem, const CollocationOp
     tf_var_ = nlp.addVariable("time/final", problem_.time.final.lower,
                               problem_.time.final.upper, problem_.time.guess(), s, o);
   }
+  // Variables are interleaved point by point (x_i, u_i), which keeps the KKT matrix banded in
+  // its natural order; MUMPS's orderings then find less fill (measured faster than grouping all
+  // states first).
   xv_.assign(npts, std::vector<int>(nx));
-  for (int i = 0; i < npts; ++i)
+  if (opt_.controls == ControlMode::MeshPoints) uv_.assign(npts, std::vector<int>(nu));
+  for (int i = 0; i < npts; ++i) {
     for (int s = 0; s < nx; ++s) {
       const auto& v = problem_.states[s];
       Bounds b = v.bounds;
@@ -73,19 +77,19 @@ DirectCollocation::DirectCollocation(const Problem& problem, const CollocationOp
       xv_[i][s] = nlp.addVariable(v.name + "@" + std::to_string(i), b.lower, b.upper,
                                   midpointGuess(v, tau_[i]), sc, of);
     }
+    if (opt_.controls != ControlMode::MeshPoints) continue;
+    for (int j = 0; j < nu; ++j) {
+      const auto& v = problem_.controls[j];
+      Bounds b = v.bounds;
+      if (i == 0) b = b.intersect(v.initial);
+      if (i == npts - 1) b = b.intersect(v.final);
+      double sc, of;
+      scaleFromBounds(v.bounds, v.scale, sc, of);
+      uv_[i][j] = nlp.addVariable(v.name + "@" + std::to_string(i), b.lower, b.upper,
+                                  midpointGuess(v, tau_[i]), sc, of);
+    }
+  }
   if (opt_.controls == ControlMode::MeshPoints) {
-    uv_.assign(npts, std::vector<int>(nu));
-    for (int i = 0; i < npts; ++i)
-      for (int j = 0; j < nu; ++j) {
-        const auto& v = problem_.controls[j];
-        Bounds b = v.bounds;
-        if (i == 0) b = b.intersect(v.initial);
-        if (i == npts - 1) b = b.intersect(v.final);
-        double sc, of;
-        scaleFromBounds(v.bounds, v.scale, sc, of);
-        uv_[i][j] = nlp.addVariable(v.name + "@" + std::to_string(i), b.lower, b.upper,
-                                    midpointGuess(v, tau_[i]), sc, of);
-      }
   } else {
     const int M = opt_.control_nodes;
     nodes_.assign(M, std::vector<int>(nu));

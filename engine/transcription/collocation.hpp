@@ -20,6 +20,7 @@
 #include "engine/io/trajectory.hpp"
 #include "engine/ocp/problem.hpp"
 #include "engine/transcription/affine_nlp.hpp"
+#include "engine/transcription/transcription.hpp"
 
 namespace dynopt {
 
@@ -34,11 +35,12 @@ struct CollocationOptions {
   bool interpolate_control_midpoints = false;  ///< HS: u_m = (u_k + u_{k+1}) / 2 as constraints
 };
 
-class DirectCollocation {
+class DirectCollocation final : public Transcription {
  public:
   DirectCollocation(const Problem& problem, const CollocationOptions& opt);
 
-  AffineNlp& nlp() { return *nlp_; }
+  AffineNlp& nlp() override { return *nlp_; }
+  AffineNlp& affineNlp() { return *nlp_; }
   const Problem& problem() const { return problem_; }
   const CollocationOptions& options() const { return opt_; }
 
@@ -46,16 +48,19 @@ class DirectCollocation {
   /// normalised times tau in [0, 1].
   const std::vector<double>& pointTau() const { return tau_; }
   /// States, controls and parameters at every collocation point.
-  Trajectory unpack(const double* z) const;
+  Trajectory unpack(const double* z) const override;
   /// Sets the start point from a trajectory (linear interpolation onto the grid, clamped to
   /// bounds); missing names keep their default guess.
-  void setGuess(const Trajectory& guess);
+  void setGuess(const Trajectory& guess) override;
   /// Number of NLP variables / constraints (for `dynopt check`).
-  std::string layoutSummary() const;
-  double finalTime(const double* z) const;
+  std::string layoutSummary() const override;
+  double finalTime(const double* z) const override;
   /// Largest violation of constraint rows and variable bounds (in the NLP's scaled units:
   /// defects are divided by their state's scale).
-  double maxViolation(const double* z);
+  double maxViolation(const double* z) override;
+  std::vector<std::pair<std::string, double>> costTerms(const double* z) override {
+    return nlp_->objectiveTerms(z);
+  }
 
  private:
   double tf(const double* z) const;

@@ -6,38 +6,15 @@
 #include "engine/ocp/functions.hpp"
 #include "engine/solver/ipopt_solver.hpp"
 #include "engine/transcription/collocation.hpp"
-#include "tasks/examples/example_plants.hpp"
+#include "tests/support/example_problems.hpp"
 
 using namespace dynopt;
 
 namespace {
-
-Problem doubleIntegrator() {
-  auto plant = tasks::makeDoubleIntegrator();
-  ProblemBuilder b(plant);
-  b.setTime({0.0, {1.0, 1.0}});
-  b.setBounds("x", {0.0, 0.0}, BoundsPart::Initial);
-  b.setBounds("v", {0.0, 0.0}, BoundsPart::Initial);
-  b.setBounds("x", {1.0, 1.0}, BoundsPart::Final);
-  b.setBounds("v", {0.0, 0.0}, BoundsPart::Final);
-  const auto pl = plant->pointLayout();
-  b.addCost({"effort", 1.0, CostKind::Integral,
-             makePowerSum(pl.size(), {{pl.u(0), 1.0, 0.0}}, 2.0, 0.0, "u^2")});
-  return b.build();
-}
-
-Problem brachistochrone() {
-  auto plant = tasks::makeBrachistochrone();
-  ProblemBuilder b(plant);
-  b.setTime({0.0, {0.1, 2.0}, 0.5});
-  b.setBounds("*", {0.0, 0.0}, BoundsPart::Initial);
-  b.setBounds("theta", {-0.5 * M_PI, M_PI}, BoundsPart::Initial);
-  b.setBounds("x", {1.0, 1.0}, BoundsPart::Final);
-  const auto el = plant->endpointLayout();
-  b.addCost({"time", 1.0, CostKind::Endpoint,
-             makeLinearFunction(el.size(), {{0.0, {{el.tf(), 1.0}}}}, "tf")});
-  return b.build();
-}
+using known::brachistochrone;
+using known::brysonDenham;
+using known::doubleIntegrator;
+using known::goddard;
 
 IpoptOptions tight(HessianMode h) {
   IpoptOptions o;
@@ -112,6 +89,52 @@ TEST(Derivatives, AssembledNlpMatchesFiniteDifferences) {
       dc.nlp().startPoint(z.data());
       std::mt19937 rng(3);
       std::uniform_real_distribution<double> U(-0.3, 0.3);
+      for (auto& v : z) v += U(rng);
+      const auto r = checkNlp(dc.nlp(), z);
+      EXPECT_TRUE(r.ok(1e-6)) << r.max_error << " at " << r.worst << " missing " << r.missing;
+    }
+}
+
+TEST(Goddard, CollocationReachesCopsOptimum) {
+  // With the BFGS limited-memory update Ipopt crawls along Goddard's singular arc (3000
+  // iterations at J = -1.0123); the SR1 update with the monotone barrier converges in ~60-80.
+  const Problem p = goddard();
+  for (auto s : {CollocationScheme::Trapezoidal, CollocationScheme::HermiteSimpson})
+    for (auto h : {HessianMode::Exact, HessianMode::LimitedMemory}) {
+      DirectCollocation dc(p, {s, 100});
+      IpoptOptions o = tight(h);
+      o.tolerance = h == HessianMode::Exact ? 1e-8 : 1e-6;
+      o.bound_relax_factor = 1e-8;
+      if (h == HessianMode::LimitedMemory) {
+        o.mu_strategy = "monotone";
+        o.extra["limited_memory_update_type"] = "sr1";
+        o.max_iterations = 500;
+      }
+      const auto r = IpoptSolver(o).solve(dc.nlp());
+      EXPECT_TRUE(r.converged()) << r.ipopt_message << " scheme " << static_cast<int>(s)
+                                 << " hessian " << static_cast<int>(h);
+      EXPECT_NEAR(-r.objective, 1.01283, 1e-4 * 1.01283);
+    }
+}
+
+TEST(BrysonDenham, PathConstrainedOptimum) {
+  const Problem p = brysonDenham();
+  for (auto s : {CollocationScheme::Trapezoidal, CollocationScheme::HermiteSimpson})
+    for (auto h : {HessianMode::Exact, HessianMode::LimitedMemory}) {
+      const double J = solveObjective(p, s, 100, h);
+      EXPECT_NEAR(J, 4.0, 4.0 * 2e-3) << static_cast<int>(s) << " " << static_cast<int>(h);
+    }
+}
+
+TEST(Derivatives, GoddardAndPathConstraintNlp) {
+  for (const Problem& p : {goddard(), brysonDenham()})
+    for (auto s : {CollocationScheme::Trapezoidal, CollocationScheme::HermiteSimpson}) {
+      DirectCollocation dc(p, {s, 5});
+      std::vector<double> z(dc.nlp().numVariables());
+      dc.nlp().startPoint(z.data());
+      // small perturbations: Goddard's drag grows like exp(-500 (h - 1))
+      std::mt19937 rng(5);
+      std::uniform_real_distribution<double> U(-0.003, 0.003);
       for (auto& v : z) v += U(rng);
       const auto r = checkNlp(dc.nlp(), z);
       EXPECT_TRUE(r.ok(1e-6)) << r.max_error << " at " << r.worst << " missing " << r.missing;

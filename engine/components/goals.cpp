@@ -1,0 +1,337 @@
+#include "engine/components/goals.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/components/point_functions.hpp"
+#include "engine/config/registry.hpp"
+#include "engine/core/names.hpp"
+
+namespace dynopt {
+
+namespace {
+
+std::vector<std::string> outputNamesOf(const Plant& p) { return p.outputNames(); }
+
+void requireMatch(const std::vector<Quantity>& q, const std::string& pattern,
+                  const std::vector<std::string>& all, const std::string& what,
+                  const GoalContext& ctx, const std::string& key) {
+  if (!q.empty()) return;
+  ctx.fail(key, "no " + what + " matches '" + pattern + "'" + didYouMean(pattern, all) +
+                    (all.empty() ? "" : "; available: " + [&] {
+                      std::string s;
+                      for (size_t i = 0; i < all.size() && i < 30; ++i) s += (i ? ", " : "") + all[i];
+                      if (all.size() > 30) s += ", ...";
+                      return s;
+                    }()));
+}
+
+PointFunctionPtr displacementFunction(const Plant& plant, const std::string& state,
+                                      const GoalContext& ctx) {
+  const int i = indexOf(plant.stateNames(), state);
+  if (i < 0)
+    ctx.fail("displacement.state",
+             "no state '" + state + "'" + didYouMean(state, plant.stateNames()));
+  const auto el = plant.endpointLayout();
+  return makeLinearFunction(el.size(), {{0.0, {{el.xf(i), 1.0}, {el.x0(i), -1.0}}}},
+                            "displacement(" + state + ")");
+}
+
+CostTerm withCommon(CostTerm t, const CostCommon& c, const GoalContext& ctx) {
+  t.name = c.name;
+  t.weight = c.weight;
+  t.normalise = c.normalise;
+  if (c.normalise == Normalisation::Displacement)
+    t.displacement = displacementFunction(*ctx.plant, c.displacement.state, ctx);
+  return t;
+}
+
+Quantity single(const Plant& plant, const std::string& name, bool outputs, bool parameters,
+                const GoalContext& ctx, const std::string& key) {
+  const auto q = matchQuantities(plant, name, outputs, parameters);
+  requireMatch(q, name, quantityNames(plant, outputs, parameters), "variable", ctx, key);
+  if (q.size() > 1)
+    ctx.fail(key, "'" + name + "' matches " + std::to_string(q.size()) +
+                      " variables; name exactly one here");
+  return q.front();
+}
+
+std::string checkBoundsText(double lo, double hi) {
+  return "[" + formatNumber(lo) + ", " + formatNumber(hi) + "]";
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+
+std::vector<Quantity> matchQuantities(const Plant& plant, const std::string& pattern, bool outputs,
+                                      bool parameters) {
+  std::vector<Quantity> q;
+  const auto add = [&](const std::vector<std::string>& names, QuantityKind k) {
+    for (size_t i = 0; i < names.size(); ++i)
+      if (globMatch(pattern, names[i])) q.push_back({k, static_cast<int>(i), names[i]});
+  };
+  add(plant.stateNames(), QuantityKind::State);
+  add(plant.controlNames(), QuantityKind::Control);
+  if (parameters) add(plant.parameterNames(), QuantityKind::Parameter);
+  if (outputs) add(outputNamesOf(plant), QuantityKind::Output);
+  return q;
+}
+
+std::vector<std::string> quantityNames(const Plant& plant, bool outputs, bool parameters) {
+  std::vector<std::string> all = plant.stateNames();
+  for (const auto& n : plant.controlNames()) all.push_back(n);
+  if (parameters)
+    for (const auto& n : plant.parameterNames()) all.push_back(n);
+  if (outputs)
+    for (const auto& n : outputNamesOf(plant)) all.push_back(n);
+  return all;
+}
+
+PointFunctionPtr quantityFunction(const Plant& plant, const std::vector<Quantity>& q,
+                                  const std::string& name) {
+  const auto pl = plant.pointLayout();
+  std::vector<LinearRow> rows;
+  std::vector<std::string> outs;
+  for (const auto& x : q) {
+    switch (x.kind) {
+      case QuantityKind::State: rows.push_back({0.0, {{pl.x(x.index), 1.0}}}); break;
+      case QuantityKind::Control: rows.push_back({0.0, {{pl.u(x.index), 1.0}}}); break;
+      case QuantityKind::Parameter: rows.push_back({0.0, {{pl.p(x.index), 1.0}}}); break;
+      case QuantityKind::Output: outs.push_back(x.name); break;
+    }
+  }
+  std::vector<PointFunctionPtr> parts;
+  if (!rows.empty()) parts.push_back(makeLinearFunction(pl.size(), std::move(rows), name));
+  if (!outs.empty()) parts.push_back(plant.outputs(outs));
+  return makeStack(std::move(parts), name);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Costs
+
+void CostCommon::validateCommon(const ConfigChecker& c) const {
+  if (normalise == Normalisation::Displacement && displacement.state.empty())
+    c.fail("displacement.state", "required when normalise is 'displacement'");
+  if (normalise != Normalisation::Displacement && !displacement.state.empty())
+    c.fail("displacement", "is only used with normalise: displacement");
+  if (!std::isfinite(weight)) c.fail("weight", "must be finite");
+}
+
+void ControlEffortConfig::validate(const ConfigChecker& c) const {
+  validateCommon(c);
+  const bool even = std::fmod(exponent, 2.0) == 0.0 && exponent >= 2.0;
+  if (smoothing == 0.0 && !even)
+    c.fail("exponent", "exponent " + formatNumber(exponent) +
+                           " needs smoothing > 0 (|u|^p is not smooth at 0 unless p is an even "
+                           "integer)");
+  if (controls.empty()) c.fail("controls", "must not be empty");
+}
+
+void IntegralOfSquareConfig::validate(const ConfigChecker& c) const {
+  validateCommon(c);
+  if (variables.empty()) c.fail("variables", "name at least one variable");
+}
+
+CostTerm buildControlEffort(const ControlEffortConfig& c, const GoalContext& ctx) {
+  const Plant& plant = *ctx.plant;
+  const auto pl = plant.pointLayout();
+  std::vector<PowerTerm> terms;
+  const auto names = plant.controlNames();
+  for (size_t j = 0; j < names.size(); ++j)
+    if (globMatch(c.controls, names[j])) terms.push_back({pl.u(static_cast<int>(j)), 1.0, 0.0});
+  if (terms.empty())
+    ctx.fail("controls", "no control matches '" + c.controls + "'" + didYouMean(c.controls, names));
+  CostTerm t;
+  t.kind = CostKind::Integral;
+  t.fn = makePowerSum(pl.size(), std::move(terms), c.exponent, c.smoothing,
+                      "control_effort(" + c.controls + ")");
+  return withCommon(std::move(t), c, ctx);
+}
+
+CostTerm buildFinalTime(const FinalTimeConfig& c, const GoalContext& ctx) {
+  const auto el = ctx.plant->endpointLayout();
+  CostTerm t;
+  t.kind = CostKind::Endpoint;
+  t.fn = makeLinearFunction(el.size(), {{0.0, {{el.tf(), 1.0}}}}, "final_time");
+  return withCommon(std::move(t), c, ctx);
+}
+
+CostTerm buildEndpointValueCost(const EndpointValueCostConfig& c, const GoalContext& ctx) {
+  const Plant& plant = *ctx.plant;
+  const Quantity q = single(plant, c.variable, true, true, ctx, "variable");
+  CostTerm t;
+  t.kind = CostKind::Endpoint;
+  t.fn = atEndpoint(quantityFunction(plant, {q}, c.variable), plant.endpointLayout(), c.at);
+  return withCommon(std::move(t), c, ctx);
+}
+
+CostTerm buildIntegralOfSquare(const IntegralOfSquareConfig& c, const GoalContext& ctx) {
+  const Plant& plant = *ctx.plant;
+  std::vector<Quantity> all;
+  for (size_t k = 0; k < c.variables.size(); ++k) {
+    const auto q = matchQuantities(plant, c.variables[k], true, false);
+    requireMatch(q, c.variables[k], quantityNames(plant, true, false), "state, control or output",
+                 ctx, "variables[" + std::to_string(k) + "]");
+    for (const auto& x : q) {
+      const bool seen = std::any_of(all.begin(), all.end(), [&](const Quantity& y) {
+        return y.kind == x.kind && y.index == x.index;
+      });
+      if (!seen) all.push_back(x);
+    }
+  }
+  CostTerm t;
+  t.kind = CostKind::Integral;
+  t.fn = makeSumOfSquares(quantityFunction(plant, all, "integral_of_square"), 1.0,
+                          "integral_of_square");
+  return withCommon(std::move(t), c, ctx);
+}
+
+CostTerm buildPlantOutputCost(const PlantOutputCostConfig& c, const GoalContext& ctx) {
+  const Plant& plant = *ctx.plant;
+  const auto outs = plant.outputNames();
+  if (indexOf(outs, c.output) < 0)
+    ctx.fail("output", outs.empty() ? "this plant offers no outputs"
+                                    : "plant has no output '" + c.output + "'" +
+                                          didYouMean(c.output, outs));
+  CostTerm t;
+  PointFunctionPtr f = plant.outputs({c.output});
+  if (c.at == OutputAt::Integral) {
+    t.kind = CostKind::Integral;
+    t.fn = f;
+  } else {
+    t.kind = CostKind::Endpoint;
+    t.fn = atEndpoint(f, plant.endpointLayout(),
+                      c.at == OutputAt::Initial ? EndpointSide::Initial : EndpointSide::Final);
+  }
+  return withCommon(std::move(t), c, ctx);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Path constraints
+
+void PathBoundsConfig::validate(const ConfigChecker& c) const {
+  if (lower > upper)
+    c.fail("upper", "empty bounds " + checkBoundsText(lower, upper) + ": lower exceeds upper");
+  if (std::isinf(lower) && std::isinf(upper) && lower < 0 && upper > 0)
+    c.fail("lower", "give a finite lower and/or upper bound");
+}
+
+PathConstraint buildPathBounds(const PathBoundsConfig& c, const GoalContext& ctx) {
+  const Plant& plant = *ctx.plant;
+  const auto q = matchQuantities(plant, c.variable, true, false);
+  requireMatch(q, c.variable, quantityNames(plant, true, false), "state, control or output", ctx,
+               "variable");
+  PathConstraint pc;
+  pc.name = c.name.empty() ? "bounds:" + c.variable : c.name;
+  pc.fn = quantityFunction(plant, q, pc.name);
+  pc.lower.assign(q.size(), c.lower);
+  pc.upper.assign(q.size(), c.upper);
+  return pc;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Endpoint constraints
+
+void PeriodicPairConfig::validate(const ConfigChecker& c) const {
+  if (sign != 1.0 && sign != -1.0) c.fail("sign", "must be +1 or -1, got " + formatNumber(sign));
+  if (!std::isfinite(offset)) c.fail("offset", "must be finite");
+}
+
+void PeriodicConfig::validate(const ConfigChecker& c) const {
+  if (states.empty() && map.empty())
+    c.fail("map", "give 'states' (x(tf) = x(t0)) and/or a 'map' of {from, to, sign, offset}");
+}
+
+EndpointConstraint buildPeriodic(const PeriodicConfig& c, const GoalContext& ctx) {
+  const Plant& plant = *ctx.plant;
+  const auto el = plant.endpointLayout();
+  const auto names = plant.stateNames();
+  std::vector<LinearRow> rows;
+  for (size_t k = 0; k < c.states.size(); ++k) {
+    int n = 0;
+    for (size_t i = 0; i < names.size(); ++i)
+      if (globMatch(c.states[k], names[i])) {
+        const int s = static_cast<int>(i);
+        rows.push_back({0.0, {{el.xf(s), 1.0}, {el.x0(s), -1.0}}});
+        ++n;
+      }
+    if (n == 0)
+      ctx.fail("states[" + std::to_string(k) + "]",
+               "no state matches '" + c.states[k] + "'" + didYouMean(c.states[k], names));
+  }
+  for (size_t k = 0; k < c.map.size(); ++k) {
+    const auto& m = c.map[k];
+    const std::string base = "map[" + std::to_string(k) + "]";
+    const int from = indexOf(names, m.from);
+    if (from < 0)
+      ctx.fail(base + ".from", "no state '" + m.from + "'" + didYouMean(m.from, names));
+    const int to = indexOf(names, m.to);
+    if (to < 0) ctx.fail(base + ".to", "no state '" + m.to + "'" + didYouMean(m.to, names));
+    // x_to(tf) - sign * x_from(t0) - offset = 0
+    rows.push_back({-m.offset, {{el.xf(to), 1.0}, {el.x0(from), -m.sign}}});
+  }
+  EndpointConstraint ec;
+  ec.name = c.name.empty() ? "periodic" : c.name;
+  const size_t n = rows.size();
+  ec.fn = makeLinearFunction(el.size(), std::move(rows), ec.name);
+  ec.lower.assign(n, 0.0);
+  ec.upper.assign(n, 0.0);
+  return ec;
+}
+
+void EndpointBoundsConfig::validate(const ConfigChecker& c) const {
+  if (lower > upper)
+    c.fail("upper", "empty bounds " + checkBoundsText(lower, upper) + ": lower exceeds upper");
+  if (std::isinf(lower) && std::isinf(upper) && lower < 0 && upper > 0)
+    c.fail("lower", "give a finite lower and/or upper bound");
+}
+
+EndpointConstraint buildEndpointBounds(const EndpointBoundsConfig& c, const GoalContext& ctx) {
+  const Plant& plant = *ctx.plant;
+  const Quantity q = single(plant, c.variable, true, true, ctx, "variable");
+  EndpointConstraint ec;
+  ec.name = c.name.empty() ? "endpoint_value:" + c.variable : c.name;
+  ec.fn = atEndpoint(quantityFunction(plant, {q}, ec.name), plant.endpointLayout(), c.at);
+  ec.lower = {c.lower};
+  ec.upper = {c.upper};
+  return ec;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+void registerGoals(RegistrySet& reg) {
+  auto& costs = costRegistry(reg);
+  costs.add<ControlEffortConfig>("control_effort",
+                                 "integral of sum |u_j|^p over controls matching a glob",
+                                 buildControlEffort, {"effort"});
+  costs.add<FinalTimeConfig>("final_time", "final time t_f (minimum time with weight > 0)",
+                             buildFinalTime);
+  costs.add<EndpointValueCostConfig>("endpoint_value",
+                                     "a state, control, parameter or output at t0 or tf",
+                                     buildEndpointValueCost);
+  costs.add<IntegralOfSquareConfig>("integral_of_square",
+                                    "integral of the sum of squares of named states, controls "
+                                    "and plant outputs",
+                                    buildIntegralOfSquare);
+  costs.add<PlantOutputCostConfig>("plant_output",
+                                   "a named plant output, integrated or at t0 / tf",
+                                   buildPlantOutputCost);
+
+  auto& path = pathConstraintRegistry(reg);
+  path.add<PathBoundsConfig>("bounds",
+                             "lower <= q <= upper at every mesh point for a state, control or "
+                             "plant output q",
+                             buildPathBounds);
+
+  auto& ends = endpointConstraintRegistry(reg);
+  ends.add<PeriodicConfig>("periodic",
+                           "x_to(tf) = sign * x_from(t0) + offset for a user-given state map",
+                           buildPeriodic);
+  ends.add<EndpointBoundsConfig>("endpoint_value",
+                                 "lower <= q <= upper for a state, control, parameter or output "
+                                 "at t0 or tf",
+                                 buildEndpointBounds);
+}
+
+}  // namespace dynopt

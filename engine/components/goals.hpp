@@ -1,0 +1,251 @@
+#pragma once
+/// \file goals.hpp
+/// Registered cost terms, path constraints and endpoint constraints: their configs (the YAML
+/// schema, see `dynopt describe cost`) and builders.
+///
+/// Names in these configs refer to the plant's states, controls, parameters and named outputs
+/// (`Plant::outputNames()`); unknown names are reported at their key with the closest match.
+///
+/// Costs (each adds \f$w\,N/D\f$ to the objective, see problem.hpp):
+///  - `control_effort`: \f$\int \sum_{j \in glob} |u_j|^p\,dt\f$ (p = `exponent`, default 2).
+///  - `final_time`: \f$t_f\f$.
+///  - `endpoint_value`: a state, control, parameter or output at t0 or tf.
+///  - `integral_of_square`: \f$\int \sum_i q_i^2\,dt\f$ over named states, controls, outputs.
+///  - `plant_output`: a named plant output, integrated or at t0 / tf.
+/// Path constraints: `bounds` (lower <= q <= upper at every mesh point).
+/// Endpoint constraints: `periodic` (x_to(tf) = sign x_from(t0) + offset), `endpoint_value`.
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "engine/config/task_config.hpp"
+#include "engine/ocp/functions.hpp"
+
+namespace dynopt {
+
+class RegistrySet;
+
+template <>
+struct EnumNames<Normalisation> {
+  static constexpr std::array<std::pair<Normalisation, std::string_view>, 3> names{
+      {{Normalisation::None, "none"},
+       {Normalisation::Duration, "duration"},
+       {Normalisation::Displacement, "displacement"}}};
+};
+template <>
+struct EnumNames<EndpointSide> {
+  static constexpr std::array<std::pair<EndpointSide, std::string_view>, 2> names{
+      {{EndpointSide::Initial, "initial"}, {EndpointSide::Final, "final"}}};
+};
+
+/// Where `plant_output` is evaluated.
+enum class OutputAt { Integral, Initial, Final };
+template <>
+struct EnumNames<OutputAt> {
+  static constexpr std::array<std::pair<OutputAt, std::string_view>, 3> names{
+      {{OutputAt::Integral, "integral"}, {OutputAt::Initial, "initial"}, {OutputAt::Final, "final"}}};
+};
+
+// ------------------------------------------------------------------------------------------
+// Name resolution
+
+enum class QuantityKind { State, Control, Parameter, Output };
+struct Quantity {
+  QuantityKind kind;
+  int index;  ///< into states / controls / parameters / outputNames()
+  std::string name;
+};
+/// Every state, control, (parameter) and (output) whose name matches the glob.
+std::vector<Quantity> matchQuantities(const Plant& plant, const std::string& pattern,
+                                      bool outputs, bool parameters);
+/// All names that `matchQuantities` could match (for suggestions).
+std::vector<std::string> quantityNames(const Plant& plant, bool outputs, bool parameters);
+/// A point function of w = [t, x, u, p] giving the quantities (rows in the given order for
+/// states/controls/parameters, followed by the outputs).
+PointFunctionPtr quantityFunction(const Plant& plant, const std::vector<Quantity>& q,
+                                  const std::string& name);
+
+// ------------------------------------------------------------------------------------------
+// Costs
+
+struct DisplacementConfig {
+  std::string state;
+  template <class V>
+  void visit(V& v) {
+    v("state", state, "-",
+      "state whose final minus initial value divides the cost (normalise: displacement)");
+  }
+  bool operator==(const DisplacementConfig&) const = default;
+};
+
+/// Keys shared by every cost type.
+struct CostCommon {
+  std::string name;  ///< empty = the type name
+  double weight = 1.0;
+  Normalisation normalise = Normalisation::None;
+  DisplacementConfig displacement;
+
+  template <class V>
+  void visitCommon(V& v) {
+    v("name", name, "-", "label in summary.json (empty = the type name)");
+    v("weight", weight, "-", "weight w of the term (negative = maximise)");
+    v("normalise", normalise, "-",
+      "divide by nothing, the duration tf - t0, or a displacement (see displacement.state)");
+    v("displacement", displacement, "-", "divisor for normalise: displacement");
+  }
+  void validateCommon(const ConfigChecker& c) const;
+  bool operator==(const CostCommon&) const = default;
+};
+
+struct ControlEffortConfig : CostCommon {
+  std::string controls = "*";
+  double exponent = 2.0;
+  double smoothing = 0.0;
+  template <class V>
+  void visit(V& v) {
+    visitCommon(v);
+    v("controls", controls, "-", "glob over control names", {});
+    v("exponent", exponent, "-", "p in sum |u|^p", {.min = 0.0, .min_exclusive = true});
+    v("smoothing", smoothing, "control unit",
+      "eps of the smooth |u| = sqrt(u^2 + eps^2) (needed for odd or fractional p)", {.min = 0.0});
+  }
+  void validate(const ConfigChecker& c) const;
+  bool operator==(const ControlEffortConfig&) const = default;
+};
+
+struct FinalTimeConfig : CostCommon {
+  template <class V>
+  void visit(V& v) {
+    visitCommon(v);
+  }
+  void validate(const ConfigChecker& c) const { validateCommon(c); }
+  bool operator==(const FinalTimeConfig&) const = default;
+};
+
+struct EndpointValueCostConfig : CostCommon {
+  std::string variable;
+  EndpointSide at = EndpointSide::Final;
+  template <class V>
+  void visit(V& v) {
+    visitCommon(v);
+    v("variable", variable, "-", "state, control, parameter or plant output name",
+      {.required = true});
+    v("at", at, "-", "evaluated at the initial or final time");
+  }
+  void validate(const ConfigChecker& c) const { validateCommon(c); }
+  bool operator==(const EndpointValueCostConfig&) const = default;
+};
+
+struct IntegralOfSquareConfig : CostCommon {
+  std::vector<std::string> variables;
+  template <class V>
+  void visit(V& v) {
+    visitCommon(v);
+    v("variables", variables, "-", "names or globs of states, controls and plant outputs",
+      {.required = true});
+  }
+  void validate(const ConfigChecker& c) const;
+  bool operator==(const IntegralOfSquareConfig&) const = default;
+};
+
+struct PlantOutputCostConfig : CostCommon {
+  std::string output;
+  OutputAt at = OutputAt::Integral;
+  template <class V>
+  void visit(V& v) {
+    visitCommon(v);
+    v("output", output, "-", "name of a plant output (Plant::outputNames)", {.required = true});
+    v("at", at, "-", "integral over the motion, or the value at the initial/final time");
+  }
+  void validate(const ConfigChecker& c) const { validateCommon(c); }
+  bool operator==(const PlantOutputCostConfig&) const = default;
+};
+
+CostTerm buildControlEffort(const ControlEffortConfig& c, const GoalContext& ctx);
+CostTerm buildFinalTime(const FinalTimeConfig& c, const GoalContext& ctx);
+CostTerm buildEndpointValueCost(const EndpointValueCostConfig& c, const GoalContext& ctx);
+CostTerm buildIntegralOfSquare(const IntegralOfSquareConfig& c, const GoalContext& ctx);
+CostTerm buildPlantOutputCost(const PlantOutputCostConfig& c, const GoalContext& ctx);
+
+// ------------------------------------------------------------------------------------------
+// Path constraints
+
+struct PathBoundsConfig {
+  std::string name;
+  std::string variable;
+  double lower = -kInf;
+  double upper = kInf;
+  template <class V>
+  void visit(V& v) {
+    v("name", name, "-", "label (empty = bounds:<variable>)");
+    v("variable", variable, "-",
+      "state, control or plant output name (a glob bounds every match)", {.required = true});
+    v("lower", lower, "SI", "lower bound at every mesh point (-.inf = none)");
+    v("upper", upper, "SI", "upper bound at every mesh point (.inf = none)");
+  }
+  void validate(const ConfigChecker& c) const;
+  bool operator==(const PathBoundsConfig&) const = default;
+};
+PathConstraint buildPathBounds(const PathBoundsConfig& c, const GoalContext& ctx);
+
+// ------------------------------------------------------------------------------------------
+// Endpoint constraints
+
+struct PeriodicPairConfig {
+  std::string from;
+  std::string to;
+  double sign = 1.0;
+  double offset = 0.0;
+  template <class V>
+  void visit(V& v) {
+    v("from", from, "-", "state at the initial time", {.required = true});
+    v("to", to, "-", "state at the final time", {.required = true});
+    v("sign", sign, "-", "+1 or -1: x_to(tf) = sign * x_from(t0) + offset");
+    v("offset", offset, "unit of 'to'", "offset added (e.g. forward travel of the pelvis)");
+  }
+  void validate(const ConfigChecker& c) const;
+  bool operator==(const PeriodicPairConfig&) const = default;
+};
+
+struct PeriodicConfig {
+  std::string name;
+  std::vector<std::string> states;
+  std::vector<PeriodicPairConfig> map;
+  template <class V>
+  void visit(V& v) {
+    v("name", name, "-", "label (empty = periodic)");
+    v("states", states, "-", "globs of states with x(tf) = x(t0)");
+    v("map", map, "-",
+      "state map {from, to, sign, offset}: x_to(tf) = sign * x_from(t0) + offset (e.g. a "
+      "symmetric half gait cycle mapping right onto left)");
+  }
+  void validate(const ConfigChecker& c) const;
+  bool operator==(const PeriodicConfig&) const = default;
+};
+
+struct EndpointBoundsConfig {
+  std::string name;
+  std::string variable;
+  EndpointSide at = EndpointSide::Final;
+  double lower = -kInf;
+  double upper = kInf;
+  template <class V>
+  void visit(V& v) {
+    v("name", name, "-", "label (empty = endpoint_value:<variable>)");
+    v("variable", variable, "-", "state, control, parameter or plant output name",
+      {.required = true});
+    v("at", at, "-", "initial or final time");
+    v("lower", lower, "SI", "lower bound (-.inf = none)");
+    v("upper", upper, "SI", "upper bound (.inf = none); lower = upper for an equality");
+  }
+  void validate(const ConfigChecker& c) const;
+  bool operator==(const EndpointBoundsConfig&) const = default;
+};
+
+EndpointConstraint buildPeriodic(const PeriodicConfig& c, const GoalContext& ctx);
+EndpointConstraint buildEndpointBounds(const EndpointBoundsConfig& c, const GoalContext& ctx);
+
+/// Registers the cost, path-constraint and endpoint-constraint types above.
+void registerGoals(RegistrySet& reg);
+
+}  // namespace dynopt

@@ -1,0 +1,210 @@
+#pragma once
+/// \file task_config.hpp
+/// The typed task file: `TaskConfig` and its parts, the component kinds it is made of, and
+/// `loadTask` (file + includes + `--set` -> typed config with marks).
+///
+/// Layout (every key has a default unless marked required; SI units):
+/// ```yaml
+/// name: double_integrator                     # run name (results folder, .sto header)
+/// plant: { type: double_integrator }          # required; dynopt describe plant
+/// problem:
+///   time: { initial: 0.0, final: 1.0 }        # s; final: [lo, hi] = free final time
+///   bounds: { "u": [-50, 50] }                # glob -> [lower, upper] over the whole motion
+///   initial: { x: 0.0, v: 0.0 }               # glob -> value or [lo, hi] at t0
+///   final: { x: 1.0, v: 0.0 }                 # glob -> value or [lo, hi] at tf
+///   guess: { file: previous.sto }             # or { result: dir } and/or { values: {glob: v} }
+///   costs: [ { type: control_effort, weight: 1.0 } ]
+///   path_constraints: []
+///   endpoint_constraints: []
+/// transcription: { type: hermite_simpson, intervals: 50 }
+/// solver: { type: ipopt, hessian: exact, tolerance: 1.0e-8 }
+/// output: { dir: results/double_integrator, write_sto: true }
+/// ```
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/config/config_io.hpp"
+#include "engine/config/registry.hpp"
+#include "engine/ocp/plant.hpp"
+#include "engine/ocp/problem.hpp"
+#include "engine/solver/ipopt_solver.hpp"
+#include "engine/transcription/transcription.hpp"
+
+namespace dynopt {
+
+/// Where a component was written, so builders can report errors at a precise key.
+struct BuildLocation {
+  const SourceMap* marks = nullptr;
+  std::string path;  ///< key path of the component, e.g. "problem.costs[1]"
+  /// Throws ConfigError at `path` + `rel` ("map[0].from", "variable"); InputError without marks.
+  [[noreturn]] void fail(const std::string& rel, const std::string& what) const;
+  std::string sub(const std::string& rel) const;
+};
+
+/// Plants are built first, from their config alone.
+struct PlantContext : BuildLocation {
+  std::filesystem::path base_dir;  ///< directory of the task file (for model files)
+};
+
+/// Costs and constraints resolve names against the plant.
+struct GoalContext : BuildLocation {
+  const Plant* plant = nullptr;
+};
+
+struct TranscriptionContext : BuildLocation {
+  const Problem* problem = nullptr;
+  HessianMode hessian = HessianMode::Exact;  ///< what the solver will ask for
+};
+
+struct SolverContext : BuildLocation {};
+
+using TranscriptionPtr = std::unique_ptr<Transcription>;
+
+using PlantComponent = Component<PlantPtr, PlantContext>;
+using CostComponent = Component<CostTerm, GoalContext>;
+using PathConstraintComponent = Component<PathConstraint, GoalContext>;
+using EndpointConstraintComponent = Component<EndpointConstraint, GoalContext>;
+using TranscriptionComponent = Component<TranscriptionPtr, TranscriptionContext>;
+using SolverComponent = Component<IpoptOptions, SolverContext>;
+
+using PlantRegistry = Registry<PlantPtr, PlantContext>;
+using CostRegistry = Registry<CostTerm, GoalContext>;
+using PathConstraintRegistry = Registry<PathConstraint, GoalContext>;
+using EndpointConstraintRegistry = Registry<EndpointConstraint, GoalContext>;
+using TranscriptionRegistry = Registry<TranscriptionPtr, TranscriptionContext>;
+using SolverRegistry = Registry<IpoptOptions, SolverContext>;
+
+/// Creates (once, in this order) the registries a task file uses: plant, cost,
+/// path_constraint, endpoint_constraint, transcription, solver.
+void createTaskRegistries(RegistrySet& reg);
+PlantRegistry& plantRegistry(RegistrySet& reg);
+CostRegistry& costRegistry(RegistrySet& reg);
+PathConstraintRegistry& pathConstraintRegistry(RegistrySet& reg);
+EndpointConstraintRegistry& endpointConstraintRegistry(RegistrySet& reg);
+TranscriptionRegistry& transcriptionRegistry(RegistrySet& reg);
+SolverRegistry& solverRegistry(RegistrySet& reg);
+
+/// `problem.time`.
+struct TimeConfig {
+  double initial = 0.0;                 ///< s
+  Interval final = Interval::fixed(1.0);  ///< s; an interval means a free final time
+  std::optional<double> final_guess;    ///< s; default: fixed value or interval midpoint
+
+  template <class V>
+  void visit(V& v) {
+    v("initial", initial, "s", "initial time t0 (fixed)");
+    v("final", final, "s", "final time tf: a value (fixed) or [lo, hi] (free final time)");
+    v("final_guess", final_guess, "s", "initial guess of a free final time (null = midpoint)");
+  }
+  void validate(const ConfigChecker& c) const;
+  bool operator==(const TimeConfig&) const = default;
+  TimeSpec spec() const;
+};
+
+/// `problem.guess`.
+struct GuessConfig {
+  FilePath file;              ///< CSV or .sto with a time column and named columns
+  FilePath result;            ///< a previous run folder (its states.csv and controls.csv)
+  NamedList<double> values;   ///< glob -> constant value (SI), applied before file/result
+
+  template <class V>
+  void visit(V& v) {
+    v("file", file, "-",
+      "CSV or OpenSim .sto file (time column + variable columns), interpolated onto the grid");
+    v("result", result, "-", "folder of a previous dynopt run (reads states.csv, controls.csv)");
+    v("values", values, "SI", "constant guesses: variable name or glob -> value");
+  }
+  void validate(const ConfigChecker& c) const;
+  bool operator==(const GuessConfig&) const = default;
+};
+
+/// `problem`.
+struct ProblemConfig {
+  TimeConfig time;
+  NamedList<Interval> bounds;   ///< glob -> bounds over the whole motion
+  NamedList<Interval> initial;  ///< glob -> value or bounds at t0
+  NamedList<Interval> final;    ///< glob -> value or bounds at tf
+  GuessConfig guess;
+  std::vector<CostComponent> costs;
+  std::vector<PathConstraintComponent> path_constraints;
+  std::vector<EndpointConstraintComponent> endpoint_constraints;
+
+  template <class V>
+  void visit(V& v) {
+    v("time", time, "-", "time horizon");
+    v("bounds", bounds, "SI",
+      "variable name or glob -> [lower, upper] over the whole motion (later entries win)");
+    v("initial", initial, "SI", "variable name or glob -> value or [lower, upper] at t0");
+    v("final", final, "SI", "variable name or glob -> value or [lower, upper] at tf");
+    v("guess", guess, "-", "initial guess (default: bound midpoints)");
+    v("costs", costs, "-", "cost terms, summed (dynopt describe cost)");
+    v("path_constraints", path_constraints, "-",
+      "constraints at every mesh point (dynopt describe path_constraint)");
+    v("endpoint_constraints", endpoint_constraints, "-",
+      "constraints on initial/final values (dynopt describe endpoint_constraint)");
+  }
+  bool operator==(const ProblemConfig&) const = default;
+};
+
+/// `output`.
+struct OutputConfig {
+  std::string dir;  ///< results folder; empty = results/<name> (relative to the current dir)
+  bool write_sto = true;
+
+  template <class V>
+  void visit(V& v) {
+    v("dir", dir, "-",
+      "results folder, relative to the current directory (empty = results/<name>)");
+    v("write_sto", write_sto, "-", "also write solution.sto (OpenSim storage)");
+  }
+  bool operator==(const OutputConfig&) const = default;
+};
+
+/// A whole task file.
+struct TaskConfig {
+  std::string name = "task";
+  PlantComponent plant;
+  ProblemConfig problem;
+  TranscriptionComponent transcription{"hermite_simpson"};
+  SolverComponent solver{"ipopt"};
+  OutputConfig output;
+
+  template <class V>
+  void visit(V& v) {
+    v("name", name, "-", "run name (used for the default results folder and file headers)");
+    v("plant", plant, "-", "the dynamical system (dynopt describe plant)", {.required = true});
+    v("problem", problem, "-", "time, bounds, guess, costs and constraints");
+    v("transcription", transcription, "-", "how the problem becomes an NLP");
+    v("solver", solver, "-", "NLP solver and its options");
+    v("output", output, "-", "what is written after a run");
+  }
+  void validate(const ConfigChecker& c) const;
+  bool operator==(const TaskConfig&) const = default;
+};
+
+/// A task read from a file, with the marks of every key.
+struct LoadedTask {
+  TaskConfig config;
+  SourceMap marks;
+  std::filesystem::path file;  ///< the task file as given
+};
+
+/// Reads a task file: YAML with marks, includes, `--set` overrides (KEY.PATH=VALUE, in order),
+/// strict typed reading, and defaults filled in (output.dir). Throws ConfigError (an
+/// InputError) with "FILE:LINE:COL: KEY.PATH: what is wrong".
+LoadedTask loadTask(const std::filesystem::path& file, const std::vector<std::string>& overrides,
+                    const RegistrySet& reg);
+/// The same from an already loaded tree (tests, sweeps).
+LoadedTask readTask(const ConfigNode& root, const RegistrySet& reg,
+                    const std::filesystem::path& file = {});
+
+/// The fully resolved task as YAML (every default written), for config.resolved.yaml.
+std::string resolvedYaml(const TaskConfig& task);
+
+/// Schema of the task file layout (top-level keys and nested sections).
+SchemaRows taskSchema(const RegistrySet& reg);
+
+}  // namespace dynopt

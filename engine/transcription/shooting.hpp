@@ -1,0 +1,111 @@
+#pragma once
+/// \file shooting.hpp
+/// Single and multiple shooting of a `Problem` with piecewise-linear control nodes and CVODES
+/// forward sensitivities — the seed paper's own method (Pandy & Anderson: excitations as
+/// linearly interpolated control nodes, forward integration of the dynamics).
+///
+/// **Controls.** Each control is the piecewise-linear interpolant of M nodes equally spaced in
+/// normalised time \f$\tau_m = m/(M-1)\f$, shared by all shooting intervals (first-order hold).
+/// Node bounds are the control's bounds, intersected with its initial / final bounds on the
+/// first / last node.
+///
+/// **Shooting.** [0, 1] is split into K equal intervals \f$[\tau_k, \tau_{k+1}]\f$. Each is
+/// integrated from its start state by `CvodesIntegrator` (BDF, tolerances rtol/atol) with
+/// \f$dx/d\tau = T f(t_0 + \tau T, x, u(\tau), p)\f$, \f$T = t_f - t_0\f$, giving
+/// \f$\Phi_k\f$ and \f$\partial\Phi_k / \partial(x_k, U, p, t_f)\f$. K = 1 is single shooting.
+///
+/// **NLP variables** (scaled from bounds exactly as in direct collocation, `scaling.hpp`):
+/// [t_f if free] [x_0 .. x_{K-1}] [control nodes U_0 .. U_{M-1}] [p]. x_0 carries the problem's
+/// initial bounds; x_k (k > 0) the whole-motion state bounds.
+///
+/// **Constraints**, in this order:
+///  1. continuity defects \f$(x_{k+1} - \Phi_k)/s\f$, k = 0..K-2, s = the state's scale;
+///  2. final-state bounds on \f$\Phi_{K-1}/s\f$ (the state's bounds intersected with its final
+///     bounds; only for states where that interval has a finite end);
+///  3. path constraints at `path_points_per_interval` equally spaced points of every interval
+///     (its start included) and at the final time;
+///  4. endpoint constraints on e = [t0, tf, x0, xf, u0, uf, p], with xf = \f$\Phi_{K-1}(1)\f$.
+/// Whole-motion state bounds are enforced only where states are NLP variables and at the final
+/// time; between shooting nodes add a path constraint if a bound matters there.
+///
+/// **Objective** \f$\sum_k w_k N_k / D_k\f$ as in collocation: integral terms by CVODES
+/// quadratures \f$q' = T L(w)\f$ (with sensitivities), endpoint terms and displacements through
+/// e, D = t_f - t_0 for Normalisation::Duration; the gradient includes the quotient rule.
+///
+/// **Derivatives.** Exact first derivatives from the forward sensitivities (up to the
+/// integration tolerance); the Jacobian structure is fixed at construction (a dense block per
+/// interval over its start state, the nodes touching it, p and t_f). There is **no exact
+/// Hessian** (`hasHessian()` is false): it would need second-order sensitivities, which are out
+/// of scope — solve with a limited-memory Hessian (`HessianMode::LimitedMemory`).
+///
+/// **Evaluation.** All intervals are integrated, with sensitivities, once per distinct z; the
+/// objective, gradient, constraints and Jacobian are then served from that cache (Ipopt asks for
+/// f, g, grad f and the Jacobian at the same z). If CVODES fails (too much work, repeated error
+/// test failures, a non-finite right-hand side), the evaluation does not throw: the objective
+/// and constraints are NaN, so `IpoptSolver` reports the evaluation as failed and Ipopt cuts the
+/// step. `lastFailure()` tells why.
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/integration/cvodes_integrator.hpp"
+#include "engine/io/trajectory.hpp"
+#include "engine/ocp/problem.hpp"
+#include "engine/transcription/transcription.hpp"
+
+namespace dynopt {
+
+struct ShootingOptions {
+  int intervals = 1;       ///< shooting intervals; 1 = single shooting
+  int control_nodes = 16;  ///< piecewise-linear nodes per control (>= 2)
+  double rtol = 1e-8;      ///< CVODES relative tolerance
+  double atol = 1e-10;     ///< CVODES absolute tolerance (state units)
+  /// path constraints checked at this many equally spaced points per shooting interval plus
+  /// the final time
+  int path_points_per_interval = 1;
+};
+
+/// Counters of a shooting transcription (for benchmarks and reports).
+struct ShootingStats {
+  long evaluations = 0;       ///< distinct points z evaluated (each integrates all intervals)
+  long failed_evaluations = 0;
+  IntegratorStats integrator;  ///< CVODES calls, steps, right-hand sides, seconds
+};
+
+class ShootingTranscription final : public Transcription {
+ public:
+  ShootingTranscription(const Problem& problem, const ShootingOptions& options);
+  ~ShootingTranscription() override;
+
+  Nlp& nlp() override;
+  /// States (re-integrated without sensitivities), controls and parameters on a fine grid: 10
+  /// points per control-node interval plus the shooting nodes. States of an interval whose
+  /// integration fails are NaN.
+  Trajectory unpack(const double* z) const override;
+  /// Maps a trajectory onto the control nodes and the shooting-node states (linear
+  /// interpolation in normalised time, clamped to bounds); missing names keep their defaults.
+  void setGuess(const Trajectory& guess) override;
+  std::string layoutSummary() const override;
+  /// Largest violation of constraint rows and variable bounds at z (scaled units); +inf when
+  /// the integration fails.
+  double maxViolation(const double* z) override;
+  std::vector<std::pair<std::string, double>> costTerms(const double* z) override;
+  double finalTime(const double* z) const override;
+
+  const Problem& problem() const;
+  const ShootingOptions& options() const;
+  /// Normalised times of the shooting nodes (K + 1 values from 0 to 1).
+  const std::vector<double>& shootingTau() const;
+  /// Normalised times of the control nodes (M values from 0 to 1).
+  const std::vector<double>& nodeTau() const;
+  ShootingStats stats() const;
+  /// Message of the last failed integration inside an NLP evaluation ("" if none failed).
+  const std::string& lastFailure() const;
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace dynopt

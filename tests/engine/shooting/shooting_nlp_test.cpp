@@ -1,0 +1,164 @@
+// The shooting NLP: derivatives against central differences, structure, caching, failures,
+// unpack / setGuess round trip.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "engine/function/derivative_check.hpp"
+#include "engine/transcription/shooting.hpp"
+#include "tests/engine/shooting/shooting_problems.hpp"
+
+using namespace dynopt;
+using namespace dynopt::shooting_test;
+
+namespace {
+
+/// Start point perturbed by U(-amp, amp) in scaled units, clamped to the variable bounds.
+std::vector<double> perturbedStart(Nlp& nlp, double amp, unsigned seed) {
+  const int n = nlp.numVariables(), m = nlp.numConstraints();
+  std::vector<double> z(n), zl(n), zu(n), gl(m), gu(m);
+  nlp.startPoint(z.data());
+  nlp.bounds(zl.data(), zu.data(), gl.data(), gu.data());
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> U(-amp, amp);
+  for (int j = 0; j < n; ++j) z[j] = std::clamp(z[j] + U(rng), zl[j], zu[j]);
+  return z;
+}
+
+struct Case {
+  const char* name;
+  Problem problem;
+  double amp;
+};
+
+std::vector<Case> cases() {
+  return {{"double_integrator", doubleIntegrator(), 0.3},
+          {"brachistochrone", brachistochrone(), 0.1},
+          {"goddard", goddard(), 0.03},
+          {"pendulum_everything", pendulumEverything(), 0.1}};
+}
+
+}  // namespace
+
+TEST(ShootingNlp, DerivativesMatchFiniteDifferences) {
+  // Tight integration so that central differences (step 1e-5 in scaled units) resolve 1e-6.
+  for (const auto& c : cases())
+    for (int K : {1, 3, 4}) {
+      ShootingOptions o;
+      o.intervals = K;
+      o.control_nodes = 7;  // 6 node intervals: K = 3 aligns with nodes, K = 4 does not
+      o.rtol = 1e-12;
+      o.atol = 1e-14;
+      o.path_points_per_interval = 2;
+      ShootingTranscription st(c.problem, o);
+      const auto z = perturbedStart(st.nlp(), c.amp, 5);
+      const auto r = checkNlp(st.nlp(), z, 1e-5, 1e-6);
+      std::printf("%-20s K=%d: %d entries, max relative error %.2e, missing %d\n", c.name, K,
+                  r.checked, r.max_error, r.missing);
+      EXPECT_TRUE(r.ok(1e-6)) << c.name << " K=" << K << ": " << r.max_error << " at " << r.worst
+                              << ", missing " << r.missing;
+      EXPECT_TRUE(st.lastFailure().empty()) << st.lastFailure();
+    }
+}
+
+TEST(ShootingNlp, SixteenNodesFreeTimeDerivatives) {
+  // The configuration of the known-answer tests (16 nodes), single and multiple shooting.
+  for (int K : {1, 4}) {
+    ShootingOptions o;
+    o.intervals = K;
+    o.rtol = 1e-12;
+    o.atol = 1e-14;
+    ShootingTranscription st(goddard(), o);
+    const auto z = perturbedStart(st.nlp(), 0.03, 9);
+    const auto r = checkNlp(st.nlp(), z, 1e-5, 1e-6);
+    std::printf("goddard 16 nodes K=%d: max relative error %.2e\n", K, r.max_error);
+    EXPECT_TRUE(r.ok(1e-6)) << r.max_error << " at " << r.worst << ", missing " << r.missing;
+  }
+}
+
+TEST(ShootingNlp, LayoutAndStructure) {
+  ShootingOptions o;
+  o.intervals = 4;
+  ShootingTranscription st(goddard(), o);
+  Nlp& nlp = st.nlp();
+  // tf + 4 x 3 states + 16 thrust nodes
+  EXPECT_EQ(nlp.numVariables(), 1 + 12 + 16);
+  // 3 x 3 defects + final rows for h, v, m (all have finite bounds)
+  EXPECT_EQ(nlp.numConstraints(), 9 + 3);
+  EXPECT_FALSE(nlp.hasHessian());
+  EXPECT_EQ(nlp.variableName(0), "time/final");
+  EXPECT_EQ(nlp.constraintName(0), "defect/h@0");
+  // defect rows of interval 0: x_1 (1) + theta = x_0 (3), nodes 0..5 (tau 0.25 = 3.75/15), tf
+  int row0 = 0;
+  for (const auto& [r, c] : nlp.jacobianStructure()) row0 += r == 0;
+  EXPECT_EQ(row0, 1 + 3 + 5 + 1);
+  EXPECT_NE(st.layoutSummary().find("multiple shooting, 4 intervals"), std::string::npos);
+}
+
+TEST(ShootingNlp, CachesOneIntegrationPerPoint) {
+  ShootingOptions o;
+  o.intervals = 2;
+  ShootingTranscription st(brachistochrone(), o);
+  Nlp& nlp = st.nlp();
+  std::vector<double> z(nlp.numVariables()), g(nlp.numConstraints()), grad(z.size()),
+      jac(nlp.jacobianStructure().size());
+  nlp.startPoint(z.data());
+  nlp.objective(z.data());
+  nlp.constraints(z.data(), g.data());
+  nlp.gradient(z.data(), grad.data());
+  nlp.jacobianValues(z.data(), jac.data());
+  EXPECT_EQ(st.stats().evaluations, 1);
+  EXPECT_EQ(st.stats().integrator.integrations, 2);  // one per interval
+  z[0] += 1e-3;
+  nlp.objective(z.data());
+  EXPECT_EQ(st.stats().evaluations, 2);
+}
+
+TEST(ShootingNlp, FailedIntegrationGivesNaNNotException) {
+  ShootingTranscription st(goddard(), {});
+  Nlp& nlp = st.nlp();
+  std::vector<double> z(nlp.numVariables()), g(nlp.numConstraints());
+  nlp.startPoint(z.data());
+  // zero thrust on every node and the longest flight: the rocket falls and the drag explodes
+  for (int j = 1; j < nlp.numVariables(); ++j)
+    if (nlp.variableName(j).rfind("T#node", 0) == 0) z[j] = -0.5;
+  z[0] = 0.5;  // tf = 1
+  double f = 0.0;
+  EXPECT_NO_THROW(f = nlp.objective(z.data()));
+  EXPECT_TRUE(std::isnan(f));
+  nlp.constraints(z.data(), g.data());
+  EXPECT_TRUE(std::isnan(g[0]));
+  EXPECT_FALSE(st.lastFailure().empty());
+  std::printf("failure reported: %s\n", st.lastFailure().c_str());
+  EXPECT_TRUE(std::isinf(st.maxViolation(z.data())));
+  EXPECT_EQ(st.stats().failed_evaluations, 1);
+}
+
+TEST(ShootingNlp, UnpackAndGuessRoundTrip) {
+  ShootingOptions o;
+  o.intervals = 3;
+  ShootingTranscription st(goddard(), o);
+  Nlp& nlp = st.nlp();
+  std::vector<double> z(nlp.numVariables());
+  nlp.startPoint(z.data());
+  const Trajectory tr = st.unpack(z.data());
+  EXPECT_EQ(tr.size(), 10 * 15 + 1);  // the shooting nodes 1/3, 2/3 fall on the fine grid
+  EXPECT_NEAR(tr.time.back(), 0.2, 1e-15);
+  for (int i = 1; i < tr.size(); ++i) EXPECT_GT(tr.time[i], tr.time[i - 1]);
+  EXPECT_TRUE(tr.states.allFinite());
+  EXPECT_DOUBLE_EQ(tr.controls(0, 0), 1.0);
+  // Multiple shooting seeded with a single-shooting simulation of the same controls starts
+  // (almost) continuous: its defects are only integration differences.
+  ShootingTranscription single(goddard(), {});
+  std::vector<double> z1(single.nlp().numVariables());
+  single.nlp().startPoint(z1.data());
+  const Trajectory sim = single.unpack(z1.data());
+  ShootingTranscription multi(goddard(), o);
+  multi.setGuess(sim);
+  std::vector<double> zm(multi.nlp().numVariables()), gm(multi.nlp().numConstraints());
+  multi.nlp().startPoint(zm.data());
+  multi.nlp().constraints(zm.data(), gm.data());
+  for (int i = 0; i < 6; ++i) EXPECT_LT(std::abs(gm[i]), 1e-6) << multi.nlp().constraintName(i);
+}
