@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 
 PACKAGES=(build-essential cmake pkg-config libeigen3-dev libbullet-dev libbullet-extras-dev
           coinor-libipopt-dev libsundials-dev libyaml-cpp-dev libgtest-dev libgmock-dev
-          nlohmann-json3-dev)
+          nlohmann-json3-dev libtinyxml2-dev)
 
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -38,6 +38,13 @@ struct EndpointLayout {
   int p(int l) const { return 2 + 2 * nx + 2 * nu + l; }
 };
 
+/// lower <= g(w) <= upper at every grid point (equality when lower == upper).
+struct PathConstraint {
+  std::string name;
+  PointFunctionPtr fn;  ///< point layout
+  std::vector<double> lower, upper;
+};
+
 class Plant {
  public:
   virtual ~Plant() = default;
@@ -64,6 +71,10 @@ class Plant {
   /// A point function of w computing the named outputs, in the order given. Throws InputError
   /// with a suggestion for an unknown name.
   virtual PointFunctionPtr outputs(const std::vector<std::string>& names) const;
+
+  /// Constraints the plant itself needs at every grid point (e.g. the inverse-dynamics residual
+  /// of an implicit formulation); problems include them automatically.
+  virtual std::vector<PathConstraint> pathConstraints() const { return {}; }
 
   /// Short description for `dynopt check`.
   virtual std::string summary() const { return ""; }

@@ -59,6 +59,7 @@ ProblemBuilder::ProblemBuilder(PlantPtr plant) {
   p_.states = plant->states();
   p_.controls = plant->controls();
   p_.parameters = plant->parameters();
+  p_.path_constraints = plant->pathConstraints();
   p_.plant = std::move(plant);
 }
 

@@ -27,13 +27,6 @@ struct CostTerm {
   PointFunctionPtr displacement;  ///< scalar endpoint function, for Normalisation::Displacement
 };
 
-/// lower <= g(w) <= upper at every grid point (equality when lower == upper).
-struct PathConstraint {
-  std::string name;
-  PointFunctionPtr fn;  ///< point layout
-  std::vector<double> lower, upper;
-};
-
 /// lower <= c(e) <= upper on the endpoint input e.
 struct EndpointConstraint {
   std::string name;

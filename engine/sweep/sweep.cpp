@@ -1,0 +1,617 @@
+#include "engine/sweep/sweep.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "engine/core/error.hpp"
+#include "engine/core/names.hpp"
+#include "engine/core/timer.hpp"
+
+#ifdef DYNOPT_WITH_MPI
+#include <mpi.h>
+#endif
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace dynopt {
+
+namespace {
+
+std::string where(const std::string& file, const YAML::Node& n, const std::string& key) {
+  const auto m = n.Mark();
+  std::ostringstream os;
+  os << file;
+  if (m.line >= 0) os << ":" << (m.line + 1) << ":" << (m.column + 1);
+  os << ": " << key << ": ";
+  return os.str();
+}
+
+void checkKeys(const std::string& file, const YAML::Node& map, const std::string& path,
+               const std::vector<std::string>& allowed) {
+  if (!map.IsMap()) throw InputError(where(file, map, path) + "expected a mapping");
+  for (const auto& kv : map) {
+    const std::string k = kv.first.as<std::string>();
+    if (indexOf(allowed, k) < 0) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      throw InputError(where(file, kv.first, path.empty() ? k : path + "." + k) +
+                       "unknown key" + didYouMean(k, allowed) + "; allowed: " + list);
+    }
+  }
+}
+
+std::string scalar(const std::string& file, const YAML::Node& n, const std::string& key) {
+  if (!n.IsScalar()) throw InputError(where(file, n, key) + "expected a scalar");
+  return n.as<std::string>();
+}
+
+volatile sig_atomic_t g_interrupted = 0;
+void onSigint(int) { g_interrupted = 1; }
+
+bool launchedUnderMpi() {
+  return std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE") ||
+         std::getenv("PMIX_RANK");
+}
+
+/// Finished = has a summary.json whose status is not "interrupted".
+bool pointFinished(const std::string& dir, json* out = nullptr) {
+  const fs::path p = fs::path(dir) / "summary.json";
+  if (!fs::exists(p)) return false;
+  try {
+    std::ifstream in(p);
+    json j = json::parse(in);
+    if (j.value("status", std::string()) == "interrupted") return false;
+    if (out) *out = std::move(j);
+    return true;
+  } catch (...) {
+    return false;
+  }
+}
+
+bool pointConverged(const json& j) { return j.value("converged", false); }
+
+const json* lookup(const json& j, const std::string& path) {
+  const json* cur = &j;
+  std::stringstream ss(path);
+  std::string part;
+  while (std::getline(ss, part, '.')) {
+    if (!cur->is_object() || !cur->contains(part)) return nullptr;
+    cur = &(*cur)[part];
+  }
+  return cur;
+}
+
+std::string pointName(const SweepConfig& cfg, const std::vector<int>& idx) {
+  std::string s = "point";
+  for (size_t a = 0; a < idx.size(); ++a) {
+    std::string v = cfg.axes[a].values[idx[a]];
+    for (auto& c : v)
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-') c = '_';
+    s += "_" + std::to_string(idx[a]) + "-" + v;
+  }
+  return s;
+}
+
+}  // namespace
+
+SweepConfig loadSweepConfig(const std::string& path, const std::vector<std::string>& overrides) {
+  SweepConfig cfg;
+  cfg.file = path;
+  if (!fs::exists(path)) throw InputError(path + ": file not found");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ":" +
+                     std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
+  }
+  checkKeys(path, root, "", {"task", "output", "jobs", "axes", "set", "metrics", "plots"});
+  if (!root["task"]) throw InputError(path + ": task: missing (the task file to sweep)");
+  const fs::path base = fs::path(path).parent_path();
+  cfg.task = scalar(path, root["task"], "task");
+  if (fs::path(cfg.task).is_relative()) cfg.task = (base / cfg.task).lexically_normal().string();
+  if (!fs::exists(cfg.task))
+    throw InputError(where(path, root["task"], "task") + "file not found: " + cfg.task);
+  cfg.output = root["output"] ? scalar(path, root["output"], "output")
+                              : "results/" + fs::path(path).stem().string();
+  if (root["jobs"]) {
+    try {
+      cfg.jobs = root["jobs"].as<int>();
+    } catch (...) {
+      throw InputError(where(path, root["jobs"], "jobs") + "expected an integer");
+    }
+    if (cfg.jobs < 0) throw InputError(where(path, root["jobs"], "jobs") + "must be >= 0");
+  }
+  const YAML::Node axes = root["axes"];
+  if (!axes || !axes.IsSequence() || axes.size() == 0)
+    throw InputError(where(path, axes ? axes : root, "axes") + "expected a non-empty list");
+  for (size_t i = 0; i < axes.size(); ++i) {
+    const std::string p = "axes[" + std::to_string(i) + "]";
+    const YAML::Node a = axes[i];
+    checkKeys(path, a, p, {"key", "values", "label"});
+    if (!a["key"]) throw InputError(where(path, a, p) + "key: missing");
+    SweepAxis ax;
+    ax.key = scalar(path, a["key"], p + ".key");
+    const YAML::Node vals = a["values"];
+    if (!vals || !vals.IsSequence() || vals.size() == 0)
+      throw InputError(where(path, vals ? vals : a, p + ".values") + "expected a non-empty list");
+    for (size_t k = 0; k < vals.size(); ++k)
+      ax.values.push_back(scalar(path, vals[k], p + ".values[" + std::to_string(k) + "]"));
+    ax.label = a["label"] ? scalar(path, a["label"], p + ".label") : ax.key;
+    cfg.axes.push_back(std::move(ax));
+  }
+  if (root["set"]) {
+    if (!root["set"].IsMap()) throw InputError(where(path, root["set"], "set") + "expected a mapping");
+    for (const auto& kv : root["set"])
+      cfg.set.push_back(kv.first.as<std::string>() + "=" + scalar(path, kv.second, "set"));
+  }
+  for (const auto& o : overrides) cfg.set.push_back(o);
+  if (root["metrics"]) {
+    if (!root["metrics"].IsSequence())
+      throw InputError(where(path, root["metrics"], "metrics") + "expected a list");
+    for (const auto& m : root["metrics"]) cfg.metrics.push_back(scalar(path, m, "metrics"));
+  }
+  if (root["plots"]) {
+    if (!root["plots"].IsSequence())
+      throw InputError(where(path, root["plots"], "plots") + "expected a list");
+    for (size_t i = 0; i < root["plots"].size(); ++i) {
+      const std::string p = "plots[" + std::to_string(i) + "]";
+      const YAML::Node pl = root["plots"][i];
+      checkKeys(path, pl, p, {"y", "label", "mark_min"});
+      if (!pl["y"]) throw InputError(where(path, pl, p) + "y: missing");
+      SweepPlot sp;
+      sp.y = scalar(path, pl["y"], p + ".y");
+      sp.label = pl["label"] ? scalar(path, pl["label"], p + ".label") : sp.y;
+      if (pl["mark_min"]) sp.mark_min = pl["mark_min"].as<bool>();
+      cfg.plots.push_back(sp);
+    }
+  }
+  return cfg;
+}
+
+std::vector<std::vector<SweepPoint>> sweepChains(const SweepConfig& cfg) {
+  std::vector<std::vector<SweepPoint>> chains;
+  const int na = static_cast<int>(cfg.axes.size());
+  std::vector<int> rest(na, 0);  // indices of axes 1..na-1
+  while (true) {
+    std::vector<SweepPoint> chain;
+    for (int i = 0; i < static_cast<int>(cfg.axes[0].values.size()); ++i) {
+      SweepPoint p;
+      p.index = rest;
+      p.index[0] = i;
+      p.dir = (fs::path(cfg.output) / pointName(cfg, p.index)).string();
+      chain.push_back(std::move(p));
+    }
+    chains.push_back(std::move(chain));
+    int a = 1;
+    for (; a < na; ++a) {
+      if (++rest[a] < static_cast<int>(cfg.axes[a].values.size())) break;
+      rest[a] = 0;
+    }
+    if (a >= na) break;
+  }
+  return chains;
+}
+
+namespace {
+
+pid_t launchPoint(const SweepConfig& cfg, const SweepPoint& p, const std::string& exe,
+                  const std::string& warm) {
+  std::vector<std::string> args = {exe, "run", cfg.task, "-o", p.dir};
+  for (size_t a = 0; a < cfg.axes.size(); ++a)
+    args.push_back("--set=" + cfg.axes[a].key + "=" + cfg.axes[a].values[p.index[a]]);
+  for (const auto& s : cfg.set) args.push_back("--set=" + s);
+  if (!warm.empty()) args.push_back("--set=problem.guess.result=" + warm);
+  const std::string log = p.dir + ".log";
+  const pid_t pid = fork();
+  if (pid < 0) throw InternalError("fork failed");
+  if (pid == 0) {
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    signal(SIGINT, SIG_IGN);  // the sweep decides; children stop on SIGTERM
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      dup2(fd, 1);
+      dup2(fd, 2);
+      close(fd);
+    }
+    std::vector<char*> argv;
+    for (auto& s : args) argv.push_back(s.data());
+    argv.push_back(nullptr);
+    execv(exe.c_str(), argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+std::string describePoint(const SweepConfig& cfg, const SweepPoint& p) {
+  std::string s;
+  for (size_t a = 0; a < cfg.axes.size(); ++a)
+    s += (a ? ", " : "") + cfg.axes[a].label + " = " + cfg.axes[a].values[p.index[a]];
+  return s;
+}
+
+/// Runs the given chains with up to `jobs` child processes. Returns the number of points that
+/// finished without converging.
+int runChains(const SweepConfig& cfg, const std::vector<std::vector<SweepPoint>>& chains,
+              const std::string& exe, int jobs) {
+  struct ChainState {
+    size_t next = 0;
+    pid_t running = 0;
+    std::string last_converged;
+  };
+  std::vector<ChainState> st(chains.size());
+  size_t total = 0, done = 0;
+  int not_converged = 0;
+  for (const auto& c : chains) total += c.size();
+  // skip finished points, remembering the last converged one for warm starts
+  for (size_t c = 0; c < chains.size(); ++c) {
+    while (st[c].next < chains[c].size()) {
+      json j;
+      if (!pointFinished(chains[c][st[c].next].dir, &j)) break;
+      if (pointConverged(j)) st[c].last_converged = chains[c][st[c].next].dir;
+      ++st[c].next;
+      ++done;
+    }
+  }
+  if (done > 0)
+    std::fprintf(stderr, "sweep: %zu of %zu points already finished, resuming\n", done, total);
+  std::map<pid_t, size_t> owner;
+  Stopwatch clock;
+  while (done < total && !g_interrupted) {
+    // launch ready chains
+    for (size_t c = 0; c < chains.size() && static_cast<int>(owner.size()) < jobs; ++c) {
+      if (st[c].running || st[c].next >= chains[c].size()) continue;
+      const SweepPoint& p = chains[c][st[c].next];
+      // a stale folder of an interrupted point is moved away so the rerun can write it
+      if (fs::exists(p.dir)) {
+        std::error_code ec;
+        fs::remove_all(p.dir, ec);
+      }
+      st[c].running = launchPoint(cfg, p, exe, st[c].last_converged);
+      owner[st[c].running] = c;
+    }
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, 0);
+    if (pid < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
+    const auto it = owner.find(pid);
+    if (it == owner.end()) continue;
+    const size_t c = it->second;
+    owner.erase(it);
+    st[c].running = 0;
+    const SweepPoint& p = chains[c][st[c].next];
+    json j;
+    const bool fin = pointFinished(p.dir, &j);
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    if (g_interrupted && !fin) break;
+    ++done;
+    std::string what;
+    if (fin) {
+      if (pointConverged(j)) {
+        st[c].last_converged = p.dir;
+        what = "converged";
+      } else {
+        ++not_converged;
+        what = "NOT converged (" + j.value("status", std::string("?")) + ")";
+      }
+      char buf[128];
+      std::snprintf(buf, sizeof buf, ", objective %.6g, %d iterations",
+                    j.value("objective", std::nan("")), j.value("iterations", -1));
+      what += buf;
+    } else {
+      ++not_converged;
+      what = "FAILED (exit " + std::to_string(code) + ", see " + p.dir + ".log)";
+      // record the failure so the table shows it and resume does not loop on bad input
+      fs::create_directories(p.dir);
+      json f = {{"status", "failed"}, {"converged", false}, {"exit_code", code}};
+      std::ofstream(fs::path(p.dir) / "summary.json") << f.dump(2) << "\n";
+    }
+    st[c].next++;
+    std::fprintf(stderr, "sweep: [%zu/%zu] %s: %s (%.1f s elapsed)\n", done, total,
+                 describePoint(cfg, p).c_str(), what.c_str(), clock.seconds());
+  }
+  if (g_interrupted) {
+    for (const auto& [pid, c] : owner) kill(pid, SIGTERM);
+    for (const auto& [pid, c] : owner) waitpid(pid, nullptr, 0);
+    std::fprintf(stderr, "sweep: interrupted; %zu of %zu points finished (rerun to resume)\n",
+                 done, total);
+  }
+  return not_converged;
+}
+
+double toNumber(const std::string& s) {
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  return end && *end == '\0' ? v : std::nan("");
+}
+
+std::string csvEscape(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string o = "\"";
+  for (char c : s) o += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return o + "\"";
+}
+
+std::string fmt(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+/// Minimal SVG line plot.
+void writeSvg(const std::string& path, const std::string& title, const std::string& xlabel,
+              const std::string& ylabel,
+              const std::vector<std::pair<std::string, std::vector<std::pair<double, double>>>>& lines,
+              bool mark_min) {
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (const auto& [n, pts] : lines)
+    for (const auto& [x, y] : pts) {
+      if (!std::isfinite(x) || !std::isfinite(y)) continue;
+      x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+    }
+  if (x0 > x1) {
+    x0 = 0, x1 = 1, y0 = 0, y1 = 1;
+  }
+  if (x1 == x0) x1 = x0 + 1;
+  if (y1 == y0) y1 = y0 + 1;
+  const double pad = 0.05 * (y1 - y0);
+  y0 -= pad, y1 += pad;
+  const double W = 720, H = 460, L = 80, R = 170, T = 40, B = 60;
+  auto X = [&](double x) { return L + (x - x0) / (x1 - x0) * (W - L - R); };
+  auto Y = [&](double y) { return H - B - (y - y0) / (y1 - y0) * (H - T - B); };
+  const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
+  std::ostringstream s;
+  s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H
+    << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' fill='white'/>\n";
+  s << "<text x='" << W / 2 << "' y='22' text-anchor='middle' font-size='15'>" << title << "</text>\n";
+  s << "<line x1='" << L << "' y1='" << H - B << "' x2='" << W - R << "' y2='" << H - B
+    << "' stroke='black'/>\n<line x1='" << L << "' y1='" << T << "' x2='" << L << "' y2='"
+    << H - B << "' stroke='black'/>\n";
+  for (int k = 0; k <= 5; ++k) {
+    const double xv = x0 + k * (x1 - x0) / 5, yv = y0 + k * (y1 - y0) / 5;
+    s << "<text x='" << X(xv) << "' y='" << H - B + 16 << "' text-anchor='middle'>" << fmt(xv)
+      << "</text>\n<text x='" << L - 6 << "' y='" << Y(yv) + 4 << "' text-anchor='end'>"
+      << fmt(yv) << "</text>\n<line x1='" << L << "' y1='" << Y(yv) << "' x2='" << W - R
+      << "' y2='" << Y(yv) << "' stroke='#ddd'/>\n";
+  }
+  s << "<text x='" << (L + W - R) / 2 << "' y='" << H - 18 << "' text-anchor='middle'>" << xlabel
+    << "</text>\n<text transform='translate(18," << (T + H - B) / 2
+    << ") rotate(-90)' text-anchor='middle'>" << ylabel << "</text>\n";
+  for (size_t li = 0; li < lines.size(); ++li) {
+    const auto& [name, pts] = lines[li];
+    const char* col = colours[li % 6];
+    std::string d;
+    int best = -1;
+    for (size_t k = 0; k < pts.size(); ++k) {
+      if (!std::isfinite(pts[k].second)) continue;
+      d += (d.empty() ? "M" : " L") + fmt(X(pts[k].first)) + "," + fmt(Y(pts[k].second));
+      if (best < 0 || pts[k].second < pts[best].second) best = static_cast<int>(k);
+      s << "<circle cx='" << X(pts[k].first) << "' cy='" << Y(pts[k].second)
+        << "' r='2.5' fill='" << col << "'/>\n";
+    }
+    if (!d.empty()) s << "<path d='" << d << "' fill='none' stroke='" << col << "' stroke-width='2'/>\n";
+    if (mark_min && best >= 0) {
+      s << "<circle cx='" << X(pts[best].first) << "' cy='" << Y(pts[best].second)
+        << "' r='7' fill='none' stroke='" << col << "' stroke-width='2'/>\n<text x='"
+        << X(pts[best].first) << "' y='" << Y(pts[best].second) - 10
+        << "' text-anchor='middle' fill='" << col << "'>min at " << fmt(pts[best].first)
+        << "</text>\n";
+    }
+    s << "<line x1='" << W - R + 12 << "' y1='" << T + 18 * li + 10 << "' x2='" << W - R + 32
+      << "' y2='" << T + 18 * li + 10 << "' stroke='" << col << "' stroke-width='2'/>\n<text x='"
+      << W - R + 36 << "' y='" << T + 18 * li + 14 << "'>" << name << "</text>\n";
+  }
+  s << "</svg>\n";
+  const std::string tmp = path + ".tmp";
+  std::ofstream(tmp) << s.str();
+  fs::rename(tmp, path);
+}
+
+}  // namespace
+
+void writeSweepTable(const SweepConfig& cfg) {
+  const auto chains = sweepChains(cfg);
+  std::vector<std::string> cols = {"status", "converged", "objective", "iterations",
+                                   "wall_seconds"};
+  for (const auto& m : cfg.metrics)
+    if (indexOf(cols, m) < 0) cols.push_back(m);
+  json table = json::array();
+  std::ostringstream csv;
+  for (const auto& a : cfg.axes) csv << csvEscape(a.key) << ",";
+  for (size_t k = 0; k < cols.size(); ++k) csv << csvEscape(cols[k]) << (k + 1 < cols.size() ? "," : "\n");
+  for (const auto& chain : chains)
+    for (const auto& p : chain) {
+      json row;
+      for (size_t a = 0; a < cfg.axes.size(); ++a) {
+        const std::string& v = cfg.axes[a].values[p.index[a]];
+        const double num = toNumber(v);
+        row[cfg.axes[a].key] = std::isnan(num) ? json(v) : json(num);
+        csv << csvEscape(v) << ",";
+      }
+      json j;
+      const bool fin = pointFinished(p.dir, &j);
+      row["result"] = p.dir;
+      for (size_t k = 0; k < cols.size(); ++k) {
+        const json* v = fin ? lookup(j, cols[k]) : nullptr;
+        if (!fin && cols[k] == "status") {
+          row["status"] = "pending";
+          csv << "pending";
+        } else if (v) {
+          row[cols[k]] = *v;
+          csv << csvEscape(v->is_string() ? v->get<std::string>() : v->dump());
+        } else {
+          row[cols[k]] = nullptr;
+        }
+        csv << (k + 1 < cols.size() ? "," : "\n");
+      }
+      table.push_back(row);
+    }
+  fs::create_directories(cfg.output);
+  const fs::path out(cfg.output);
+  {
+    std::ofstream(out / "table.csv.tmp") << csv.str();
+    fs::rename(out / "table.csv.tmp", out / "table.csv");
+    std::ofstream(out / "table.json.tmp") << json{{"axes", [&] {
+                                                     json a = json::array();
+                                                     for (const auto& x : cfg.axes)
+                                                       a.push_back({{"key", x.key}, {"label", x.label}, {"values", x.values}});
+                                                     return a;
+                                                   }()},
+                                                  {"points", table}}
+                                                 .dump(2)
+                                          << "\n";
+    fs::rename(out / "table.json.tmp", out / "table.json");
+  }
+  for (const auto& plot : cfg.plots) {
+    std::vector<std::pair<std::string, std::vector<std::pair<double, double>>>> lines;
+    for (const auto& chain : chains) {
+      std::string name;
+      for (size_t a = 1; a < cfg.axes.size(); ++a)
+        name += (a > 1 ? ", " : "") + cfg.axes[a].label + " = " + cfg.axes[a].values[chain[0].index[a]];
+      std::vector<std::pair<double, double>> pts;
+      for (const auto& p : chain) {
+        json j;
+        double y = std::nan("");
+        if (pointFinished(p.dir, &j) && pointConverged(j))
+          if (const json* v = lookup(j, plot.y); v && v->is_number()) y = v->get<double>();
+        pts.emplace_back(toNumber(cfg.axes[0].values[p.index[0]]), y);
+      }
+      lines.emplace_back(name.empty() ? plot.y : name, pts);
+    }
+    std::string fname = plot.y;
+    std::replace(fname.begin(), fname.end(), '.', '_');
+    writeSvg((out / (fname + ".svg")).string(), plot.label, cfg.axes[0].label, plot.label, lines,
+             plot.mark_min);
+  }
+}
+
+int runSweep(const SweepConfig& cfg, const std::string& exe, bool) {
+  fs::create_directories(cfg.output);
+  auto chains = sweepChains(cfg);
+  signal(SIGINT, onSigint);
+  signal(SIGTERM, onSigint);
+  int jobs = cfg.jobs > 0 ? cfg.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int rank = 0, size = 1;
+#ifdef DYNOPT_WITH_MPI
+  const bool mpi = launchedUnderMpi();
+  if (mpi) {
+    MPI_Init(nullptr, nullptr);
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+    std::vector<std::vector<SweepPoint>> mine;
+    for (size_t c = 0; c < chains.size(); ++c)
+      if (static_cast<int>(c % size) == rank) mine.push_back(chains[c]);
+    chains.swap(mine);
+    if (cfg.jobs == 0) jobs = 1;
+  }
+#else
+  if (launchedUnderMpi())
+    std::fprintf(stderr, "sweep: this dynopt was built without MPI; running all points here\n");
+#endif
+  const int nc = runChains(cfg, chains, exe, jobs);
+  int total_nc = nc;
+#ifdef DYNOPT_WITH_MPI
+  if (mpi) {
+    // gather every rank's point summaries on rank 0 (works without a shared file system)
+    json mine = json::array();
+    for (const auto& ch : chains)
+      for (const auto& p : ch) {
+        json j;
+        if (pointFinished(p.dir, &j)) mine.push_back({{"dir", p.dir}, {"summary", j}});
+      }
+    const std::string buf = mine.dump();
+    int len = static_cast<int>(buf.size());
+    std::vector<int> lens(size), offs(size);
+    MPI_Gather(&len, 1, MPI_INT, lens.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+    std::string all;
+    if (rank == 0) {
+      int tot = 0;
+      for (int r = 0; r < size; ++r) offs[r] = tot, tot += lens[r];
+      all.resize(tot);
+    }
+    MPI_Gatherv(buf.data(), len, MPI_CHAR, all.data(), lens.data(), offs.data(), MPI_CHAR, 0,
+                MPI_COMM_WORLD);
+    MPI_Reduce(&nc, &total_nc, 1, MPI_INT, MPI_SUM, 0, MPI_COMM_WORLD);
+    if (rank == 0)
+      for (int r = 0; r < size; ++r) {
+        const json part = json::parse(all.substr(offs[r], lens[r]));
+        for (const auto& e : part) {
+          const fs::path d = e["dir"].get<std::string>();
+          if (!fs::exists(d / "summary.json")) {
+            fs::create_directories(d);
+            std::ofstream(d / "summary.json") << e["summary"].dump(2) << "\n";
+          }
+        }
+      }
+    MPI_Finalize();
+  }
+#endif
+  if (rank == 0) {
+    writeSweepTable(cfg);
+    std::fprintf(stderr, "sweep: table written to %s/table.csv\n", cfg.output.c_str());
+  }
+  if (g_interrupted) return 3;
+  return total_nc > 0 ? 3 : 0;
+}
+
+int sweepMain(int argc, char** argv, const std::string& exe) {
+  std::string file;
+  std::vector<std::string> sets;
+  std::string out;
+  int jobs = -1;
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "-h" || a == "--help") {
+      std::printf(
+          "usage: dynopt sweep SWEEP.yaml [-o DIR] [--jobs N] [--set key=value]...\n\n"
+          "Solves the sweep file's task over the grid of its axes (first axis = warm-start\n"
+          "chain), in parallel processes, resuming finished points. Under mpirun each rank\n"
+          "takes a share of the chains and rank 0 writes the table.\n"
+          "Writes DIR/table.csv, DIR/table.json, one SVG per plot, one result folder per point.\n"
+          "--set overrides apply to every point. Exit: 0 all converged, 3 some did not, 2 bad input.\n");
+      return 0;
+    }
+    if ((a == "-o" || a == "--output") && i + 1 < argc) {
+      out = argv[++i];
+    } else if (a == "--jobs" && i + 1 < argc) {
+      jobs = std::atoi(argv[++i]);
+    } else if (a == "--set" && i + 1 < argc) {
+      sets.push_back(argv[++i]);
+    } else if (a.rfind("--set=", 0) == 0) {
+      sets.push_back(a.substr(6));
+    } else if (!a.empty() && a[0] == '-') {
+      throw InputError("sweep: unknown option '" + a + "' (see dynopt sweep --help)");
+    } else if (file.empty()) {
+      file = a;
+    } else {
+      throw InputError("sweep: more than one sweep file given");
+    }
+  }
+  if (file.empty()) throw InputError("sweep: no sweep file given (see dynopt sweep --help)");
+  SweepConfig cfg = loadSweepConfig(file, sets);
+  if (!out.empty()) cfg.output = out;
+  if (jobs >= 0) cfg.jobs = jobs;
+  return runSweep(cfg, exe);
+}
+
+}  // namespace dynopt

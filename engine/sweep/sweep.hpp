@@ -1,0 +1,67 @@
+#pragma once
+/// \file sweep.hpp
+/// `dynopt sweep`: solve one task over a grid of config values.
+///
+/// A sweep file names a task file and one or more *axes*, each a config key path with a list
+/// of values; the grid is their Cartesian product. The first axis is the *chain* axis: points
+/// along it are solved in order and each is warm-started from the solved neighbour before it
+/// (`problem.guess.result = <neighbour's result folder>`). Chains (combinations of the other
+/// axes) are independent and run in parallel child processes (Ipopt 3.11 is not thread-safe),
+/// up to `jobs` at a time; under MPI (`mpirun -n K dynopt sweep ...`) rank r takes the chains
+/// c with c mod K = r and rank 0 gathers the table. Every point is an ordinary `dynopt run`
+/// with its own atomic result folder, so an interrupted sweep keeps its finished points and a
+/// rerun skips them (a point is finished when its folder has a summary.json, converged or not).
+/// Outputs in the sweep folder: `table.csv`, `table.json` and one SVG plot per requested metric
+/// (metric against the chain axis, one line per combination of the other axes, the minimum of
+/// each line marked).
+#include <string>
+#include <vector>
+
+namespace dynopt {
+
+struct SweepAxis {
+  std::string key;                  ///< config key path, e.g. speech.frequency
+  std::vector<std::string> values;  ///< as written in YAML (passed to --set verbatim)
+  std::string label;                ///< axis label for tables and plots
+};
+
+struct SweepPlot {
+  std::string y;      ///< summary.json path (dot-separated), e.g. metrics.energy_per_cycle
+  std::string label;  ///< y-axis label
+  bool mark_min = true;
+};
+
+struct SweepConfig {
+  std::string file;       ///< the sweep file itself (for messages)
+  std::string task;       ///< task file (absolute or relative to the sweep file)
+  std::string output;     ///< sweep folder (relative paths: to the working directory)
+  int jobs = 0;           ///< parallel processes; 0 = number of cores
+  std::vector<SweepAxis> axes;
+  std::vector<std::string> set;      ///< extra "key=value" overrides for every point
+  std::vector<std::string> metrics;  ///< extra summary.json paths tabulated per point
+  std::vector<SweepPlot> plots;
+};
+
+/// Reads a sweep file strictly (unknown keys, wrong types, empty axes -> InputError with
+/// file:line:col).
+SweepConfig loadSweepConfig(const std::string& path, const std::vector<std::string>& overrides);
+
+/// One grid point: indices along each axis and its result folder.
+struct SweepPoint {
+  std::vector<int> index;
+  std::string dir;
+};
+/// Grid points in chain order (chain-axis index fastest within a chain).
+std::vector<std::vector<SweepPoint>> sweepChains(const SweepConfig& cfg);
+
+/// Runs the sweep with the given dynopt executable; returns 0 if every point converged, 3 if
+/// some did not, 2 for bad input. Progress lines go to stderr.
+int runSweep(const SweepConfig& cfg, const std::string& dynopt_exe, bool force_table = true);
+
+/// Writes table.csv, table.json and the plots from whatever points have results.
+void writeSweepTable(const SweepConfig& cfg);
+
+/// `dynopt sweep` entry point (argv after the subcommand).
+int sweepMain(int argc, char** argv, const std::string& dynopt_exe);
+
+}  // namespace dynopt
