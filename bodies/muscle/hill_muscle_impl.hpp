@@ -1,0 +1,121 @@
+#pragma once
+/// \file hill_muscle_impl.hpp
+/// Template bodies of HillMuscle; included only by muscle_kernels.cpp.
+#include <cmath>
+
+#include "bodies/muscle/activation_dynamics_impl.hpp"
+#include "bodies/muscle/hill_muscle.hpp"
+#include "bodies/muscle/muscle_curves_impl.hpp"
+
+namespace dynopt::bodies {
+namespace detail {
+
+/// Derivative order carried by a scalar type: the number of Newton polish steps needed after a
+/// converged double solve for the derivatives to be exact (Newton doubles the order of the
+/// Taylor jet that is correct).
+template <class T>
+inline constexpr int kDerivativeOrder = 0;
+template <>
+inline constexpr int kDerivativeOrder<Dual> = 1;
+template <>
+inline constexpr int kDerivativeOrder<Dual2> = 2;
+
+/// Solves \f$g(v) = A f_V(v) + P + \beta v - R = 0\f$ for the normalised fibre velocity v, in
+/// double. g is strictly increasing when A > 0 or beta > 0. Safeguarded Newton (Newton steps
+/// kept inside a sign-change bracket, bisection otherwise), converged to machine precision.
+double solveNormFiberVelocity(double A, double P, double beta, double R);
+
+}  // namespace detail
+
+template <class T>
+void HillMuscle::calcLengths(const T& ft, const T& lmt, MuscleOutputs<T>& o) const {
+  using std::acos;
+  using std::sqrt;
+  o.norm_tendon_force = ft;
+  o.tendon_force = parameters_.max_isometric_force * ft;
+  o.norm_tendon_length = tendon_.normLength(ft);
+  o.tendon_length = parameters_.tendon_slack_length * o.norm_tendon_length;
+  const T projected = lmt - o.tendon_length;  // l^M cos(alpha)
+  if (height_ > 0.0) {
+    o.fiber_length = sqrt(height_ * height_ + projected * projected);
+    o.cos_pennation = projected / o.fiber_length;
+    o.pennation_angle = acos(o.cos_pennation);
+  } else {
+    o.fiber_length = projected;
+    o.cos_pennation = T(1.0);
+    o.pennation_angle = T(0.0);
+  }
+  o.norm_fiber_length = o.fiber_length / parameters_.optimal_fiber_length;
+  o.active_force_length_multiplier = activeForceLengthMultiplier(o.norm_fiber_length);
+  o.passive_force_multiplier = passiveForceLengthMultiplier(o.norm_fiber_length);
+}
+
+template <class T>
+void HillMuscle::calcForces(const T& a, const T& v, const T& vmt, MuscleOutputs<T>& o) const {
+  const double f0 = parameters_.max_isometric_force;
+  const double beta = parameters_.fiber_damping;
+  o.norm_fiber_velocity = v;
+  o.fiber_velocity = vmax_ * v;
+  o.force_velocity_multiplier = forceVelocityMultiplier(v);
+  o.isometric_active_fiber_force = f0 * a * o.active_force_length_multiplier;
+  o.active_fiber_force = o.isometric_active_fiber_force * o.force_velocity_multiplier;
+  o.passive_fiber_force = f0 * o.passive_force_multiplier;
+  o.damping_force = (f0 * beta) * v;
+  o.fiber_force = o.active_fiber_force + o.passive_fiber_force + o.damping_force;
+  o.fiber_force_along_tendon = o.fiber_force * o.cos_pennation;
+  o.equilibrium_residual = o.fiber_force_along_tendon / f0 - o.norm_tendon_force;
+  o.active_fiber_power = -o.active_fiber_force * o.fiber_velocity;
+  o.fiber_power = -o.fiber_force * o.fiber_velocity;
+  o.tendon_power = -o.tendon_force * o.tendon_velocity;
+  o.musculotendon_power = -o.tendon_force * vmt;
+}
+
+template <class T>
+MuscleOutputs<T> HillMuscle::calcExplicit(const T& a, const T& ft, const T& lmt,
+                                          const T& vmt) const {
+  MuscleOutputs<T> o;
+  calcLengths(ft, lmt, o);
+  const double beta = parameters_.fiber_damping;
+  const T A = a * o.active_force_length_multiplier;
+  const T& P = o.passive_force_multiplier;
+  const T R = ft / o.cos_pennation;
+  T v = T(detail::solveNormFiberVelocity(value(A), value(P), beta, value(R)));
+  for (int k = 0; k < detail::kDerivativeOrder<T>; ++k) {
+    const T g = A * forceVelocityMultiplier(v) + P + beta * v - R;
+    const T dg = A * forceVelocityMultiplierDerivative(v) + beta;
+    v = T(v - g / dg);
+  }
+  // v^T = v^MT - v^M / cos(alpha);  dFt/dt = f_T'(l~T) v^T / l^T_s
+  o.tendon_velocity = vmt - (vmax_ * v) / o.cos_pennation;
+  o.norm_tendon_force_derivative =
+      tendon_.stiffnessAtForce(ft) * o.tendon_velocity / parameters_.tendon_slack_length;
+  calcForces(a, v, vmt, o);
+  return o;
+}
+
+template <class T>
+MuscleOutputs<T> HillMuscle::calcImplicit(const T& a, const T& ft, const T& dft, const T& lmt,
+                                          const T& vmt) const {
+  MuscleOutputs<T> o;
+  calcLengths(ft, lmt, o);
+  o.norm_tendon_force_derivative = dft;
+  // v^T = l^T_s dFt/dt / f_T'(l~T);  v^M = (v^MT - v^T) cos(alpha)
+  o.tendon_velocity = parameters_.tendon_slack_length * dft / tendon_.stiffnessAtForce(ft);
+  const T v = (vmt - o.tendon_velocity) * o.cos_pennation / vmax_;
+  calcForces(a, v, vmt, o);
+  return o;
+}
+
+template <class T>
+T HillMuscle::calcNormTendonForceDerivative(const T& a, const T& ft, const T& lmt,
+                                            const T& vmt) const {
+  return calcExplicit(a, ft, lmt, vmt).norm_tendon_force_derivative;
+}
+
+template <class T>
+T HillMuscle::calcImplicitResidual(const T& a, const T& ft, const T& dft, const T& lmt,
+                                   const T& vmt) const {
+  return calcImplicit(a, ft, dft, lmt, vmt).equilibrium_residual;
+}
+
+}  // namespace dynopt::bodies
