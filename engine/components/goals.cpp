@@ -20,7 +20,8 @@ void requireMatch(const std::vector<Quantity>& q, const std::string& pattern,
   ctx.fail(key, "no " + what + " matches '" + pattern + "'" + didYouMean(pattern, all) +
                     (all.empty() ? "" : "; available: " + [&] {
                       std::string s;
-                      for (size_t i = 0; i < all.size() && i < 30; ++i) s += (i ? ", " : "") + all[i];
+                      for (size_t i = 0; i < all.size() && i < 30; ++i)
+                        s += (i ? ", " : "") + all[i];
                       if (all.size() > 30) s += ", ...";
                       return s;
                     }()));
@@ -95,10 +96,18 @@ PointFunctionPtr quantityFunction(const Plant& plant, const std::vector<Quantity
   std::vector<std::string> outs;
   for (const auto& x : q) {
     switch (x.kind) {
-      case QuantityKind::State: rows.push_back({0.0, {{pl.x(x.index), 1.0}}}); break;
-      case QuantityKind::Control: rows.push_back({0.0, {{pl.u(x.index), 1.0}}}); break;
-      case QuantityKind::Parameter: rows.push_back({0.0, {{pl.p(x.index), 1.0}}}); break;
-      case QuantityKind::Output: outs.push_back(x.name); break;
+      case QuantityKind::State:
+        rows.push_back({0.0, {{pl.x(x.index), 1.0}}});
+        break;
+      case QuantityKind::Control:
+        rows.push_back({0.0, {{pl.u(x.index), 1.0}}});
+        break;
+      case QuantityKind::Parameter:
+        rows.push_back({0.0, {{pl.p(x.index), 1.0}}});
+        break;
+      case QuantityKind::Output:
+        outs.push_back(x.name);
+        break;
     }
   }
   std::vector<PointFunctionPtr> parts;
@@ -191,9 +200,9 @@ CostTerm buildPlantOutputCost(const PlantOutputCostConfig& c, const GoalContext&
   const Plant& plant = *ctx.plant;
   const auto outs = plant.outputNames();
   if (indexOf(outs, c.output) < 0)
-    ctx.fail("output", outs.empty() ? "this plant offers no outputs"
-                                    : "plant has no output '" + c.output + "'" +
-                                          didYouMean(c.output, outs));
+    ctx.fail("output", outs.empty()
+                           ? "this plant offers no outputs"
+                           : "plant has no output '" + c.output + "'" + didYouMean(c.output, outs));
   CostTerm t;
   PointFunctionPtr f = plant.outputs({c.output});
   if (c.at == OutputAt::Integral) {
@@ -264,8 +273,7 @@ EndpointConstraint buildPeriodic(const PeriodicConfig& c, const GoalContext& ctx
     const auto& m = c.map[k];
     const std::string base = "map[" + std::to_string(k) + "]";
     const int from = indexOf(names, m.from);
-    if (from < 0)
-      ctx.fail(base + ".from", "no state '" + m.from + "'" + didYouMean(m.from, names));
+    if (from < 0) ctx.fail(base + ".from", "no state '" + m.from + "'" + didYouMean(m.from, names));
     const int to = indexOf(names, m.to);
     if (to < 0) ctx.fail(base + ".to", "no state '" + m.to + "'" + didYouMean(m.to, names));
     // x_to(tf) - sign * x_from(t0) - offset = 0
@@ -314,8 +322,7 @@ void registerGoals(RegistrySet& reg) {
                                     "integral of the sum of squares of named states, controls "
                                     "and plant outputs",
                                     buildIntegralOfSquare);
-  costs.add<PlantOutputCostConfig>("plant_output",
-                                   "a named plant output, integrated or at t0 / tf",
+  costs.add<PlantOutputCostConfig>("plant_output", "a named plant output, integrated or at t0 / tf",
                                    buildPlantOutputCost);
 
   auto& path = pathConstraintRegistry(reg);

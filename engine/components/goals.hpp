@@ -43,7 +43,9 @@ enum class OutputAt { Integral, Initial, Final };
 template <>
 struct EnumNames<OutputAt> {
   static constexpr std::array<std::pair<OutputAt, std::string_view>, 3> names{
-      {{OutputAt::Integral, "integral"}, {OutputAt::Initial, "initial"}, {OutputAt::Final, "final"}}};
+      {{OutputAt::Integral, "integral"},
+       {OutputAt::Initial, "initial"},
+       {OutputAt::Final, "final"}}};
 };
 
 // ------------------------------------------------------------------------------------------
@@ -56,8 +58,8 @@ struct Quantity {
   std::string name;
 };
 /// Every state, control, (parameter) and (output) whose name matches the glob.
-std::vector<Quantity> matchQuantities(const Plant& plant, const std::string& pattern,
-                                      bool outputs, bool parameters);
+std::vector<Quantity> matchQuantities(const Plant& plant, const std::string& pattern, bool outputs,
+                                      bool parameters);
 /// All names that `matchQuantities` could match (for suggestions).
 std::vector<std::string> quantityNames(const Plant& plant, bool outputs, bool parameters);
 /// A point function of w = [t, x, u, p] giving the quantities (rows in the given order for
@@ -178,8 +180,8 @@ struct PathBoundsConfig {
   template <class V>
   void visit(V& v) {
     v("name", name, "-", "label (empty = bounds:<variable>)");
-    v("variable", variable, "-",
-      "state, control or plant output name (a glob bounds every match)", {.required = true});
+    v("variable", variable, "-", "state, control or plant output name (a glob bounds every match)",
+      {.required = true});
     v("lower", lower, "SI", "lower bound at every mesh point (-.inf = none)");
     v("upper", upper, "SI", "upper bound at every mesh point (.inf = none)");
   }

@@ -60,8 +60,7 @@ class Stack final : public PointFunction {
  private:
   void doEval(FunctionWorkspace* b, const double* w, double* y) const override {
     auto& ws = static_cast<Ws&>(*b);
-    for (size_t k = 0; k < parts_.size(); ++k)
-      parts_[k]->eval(ws.inner[k].get(), w, y + row0_[k]);
+    for (size_t k = 0; k < parts_.size(); ++k) parts_[k]->eval(ws.inner[k].get(), w, y + row0_[k]);
   }
   void doEvalJacobian(FunctionWorkspace* b, const double* w, double* y,
                       double* jac) const override {

@@ -2,7 +2,6 @@
 
 #include <IpIpoptApplication.hpp>
 #include <IpRegOptions.hpp>
-
 #include <cstdlib>
 #include <filesystem>
 
@@ -43,8 +42,8 @@ ShootingOptions shootingOptions(const ShootingConfig& c, int intervals) {
 }  // namespace
 
 TranscriptionPtr buildTrapezoidal(const CollocationConfig& c, const TranscriptionContext& ctx) {
-  return std::make_unique<DirectCollocation>(
-      *ctx.problem, collocationOptions(c, CollocationScheme::Trapezoidal));
+  return std::make_unique<DirectCollocation>(*ctx.problem,
+                                             collocationOptions(c, CollocationScheme::Trapezoidal));
 }
 
 TranscriptionPtr buildHermiteSimpson(const HermiteSimpsonConfig& c,
@@ -62,8 +61,7 @@ TranscriptionPtr buildSingleShooting(const ShootingConfig& c, const Transcriptio
 TranscriptionPtr buildMultipleShooting(const MultipleShootingConfig& c,
                                        const TranscriptionContext& ctx) {
   requireLimitedMemory("multiple_shooting", ctx);
-  return std::make_unique<ShootingTranscription>(*ctx.problem,
-                                                 shootingOptions(c, c.intervals));
+  return std::make_unique<ShootingTranscription>(*ctx.problem, shootingOptions(c, c.intervals));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -125,7 +123,8 @@ IpoptOptions buildIpopt(const IpoptConfig& c, const SolverContext& ctx) {
     Ipopt::SmartPtr<Ipopt::Journalist> quiet = new Ipopt::Journalist();
     Ipopt::OptionsList list(app->RegOptions(), quiet);
     std::vector<std::string> known;
-    for (const auto& [name, opt] : app->RegOptions()->RegisteredOptionsList()) known.push_back(name);
+    for (const auto& [name, opt] : app->RegOptions()->RegisteredOptionsList())
+      known.push_back(name);
     for (const auto& [k, v] : c.ipopt.items) {
       const std::string key = "ipopt." + k;
       const auto opt = app->RegOptions()->GetOption(k);
@@ -144,7 +143,9 @@ IpoptOptions buildIpopt(const IpoptConfig& c, const SolverContext& ctx) {
           ok = end && *end == '\0' && !v.empty() && list.SetNumericValue(k, x);
           break;
         }
-        default: ok = list.SetStringValue(k, v); break;
+        default:
+          ok = list.SetStringValue(k, v);
+          break;
       }
       if (!ok) {
         std::string want;
@@ -180,8 +181,7 @@ void registerTranscriptions(RegistrySet& reg) {
                                 "CVODES multiple shooting with continuity defects, "
                                 "piecewise-linear control nodes (limited-memory Hessian only)",
                                 buildMultipleShooting);
-  solverRegistry(reg).add<IpoptConfig>("ipopt", "Ipopt 3.11 interior point with MUMPS",
-                                       buildIpopt);
+  solverRegistry(reg).add<IpoptConfig>("ipopt", "Ipopt 3.11 interior point with MUMPS", buildIpopt);
 }
 
 }  // namespace dynopt

@@ -30,11 +30,11 @@ struct CollocationConfig {
   int control_nodes = 16;
   template <class V>
   void visit(V& v) {
-    v("intervals", intervals, "-", "mesh intervals N (uniform mesh)", {.min = 1});
+    v("intervals", intervals, "-", "mesh intervals N (uniform mesh)", {.min = 1, .max = 1e6});
     v("controls", controls, "-",
       "controls as values at every collocation point (mesh) or piecewise-linear nodes");
     v("control_nodes", control_nodes, "-", "control nodes per control (controls: nodes)",
-      {.min = 2});
+      {.min = 2, .max = 1e6});
   }
   bool operator==(const CollocationConfig&) const = default;
 };
@@ -58,12 +58,13 @@ struct ShootingConfig {
   int path_points_per_interval = 1;
   template <class V>
   void visit(V& v) {
-    v("control_nodes", control_nodes, "-", "piecewise-linear nodes per control", {.min = 2});
+    v("control_nodes", control_nodes, "-", "piecewise-linear nodes per control",
+      {.min = 2, .max = 1e5});
     v("rtol", rtol, "-", "CVODES relative tolerance", {.min = 0.0, .min_exclusive = true});
     v("atol", atol, "state units", "CVODES absolute tolerance",
       {.min = 0.0, .min_exclusive = true});
     v("path_points_per_interval", path_points_per_interval, "-",
-      "points per shooting interval where path constraints are imposed", {.min = 1});
+      "points per shooting interval where path constraints are imposed", {.min = 1, .max = 1e4});
   }
   bool operator==(const ShootingConfig&) const = default;
 };
@@ -72,7 +73,7 @@ struct MultipleShootingConfig : ShootingConfig {
   int intervals = 20;
   template <class V>
   void visit(V& v) {
-    v("intervals", intervals, "-", "shooting intervals K", {.min = 1});
+    v("intervals", intervals, "-", "shooting intervals K", {.min = 1, .max = 1e5});
     ShootingConfig::visit(v);
   }
   bool operator==(const MultipleShootingConfig&) const = default;

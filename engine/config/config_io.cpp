@@ -25,7 +25,7 @@ std::string joinNames(const std::vector<std::string>& v) {
 std::string shown(const ConfigNode& n) {
   if (n.isScalar())
     return n.style() == ConfigNode::Style::Quoted ? "the text \"" + n.scalar() + "\""
-                                                   : "'" + n.scalar() + "'";
+                                                  : "'" + n.scalar() + "'";
   return n.kindName();
 }
 }  // namespace
@@ -53,8 +53,7 @@ double parseNumber(const ConfigNode& n, const std::string& path) {
   if (!n.isScalar() || n.style() == ConfigNode::Style::Quoted) failType(n, path, "a number");
   const std::string t = n.scalar();
   const std::string l = lower(t);
-  if (l == ".inf" || l == "+.inf" || l == "inf" || l == "+inf" || l == "infinity")
-    return kInf;
+  if (l == ".inf" || l == "+.inf" || l == "inf" || l == "+inf" || l == "infinity") return kInf;
   if (l == "-.inf" || l == "-inf" || l == "-infinity") return -kInf;
   if (l.find("nan") != std::string::npos) failAt(n.mark(), path, "NaN is not allowed here");
   if (l.find("0x") != std::string::npos) failType(n, path, "a decimal number");
@@ -69,8 +68,7 @@ double parseNumber(const ConfigNode& n, const std::string& path) {
   return v;
 }
 
-void ConfigTraits<bool>::read(const ConfigNode& n, bool& v, const std::string& path,
-                              ReadContext&) {
+void ConfigTraits<bool>::read(const ConfigNode& n, bool& v, const std::string& path, ReadContext&) {
   if (n.isScalar() && n.style() == ConfigNode::Style::Plain) {
     const std::string l = lower(n.scalar());
     if (l == "true" || l == "yes" || l == "on") {
@@ -85,8 +83,7 @@ void ConfigTraits<bool>::read(const ConfigNode& n, bool& v, const std::string& p
   failType(n, path, "true or false");
 }
 
-void ConfigTraits<int>::read(const ConfigNode& n, int& v, const std::string& path,
-                             ReadContext&) {
+void ConfigTraits<int>::read(const ConfigNode& n, int& v, const std::string& path, ReadContext&) {
   if (!n.isScalar() || n.style() == ConfigNode::Style::Quoted) failType(n, path, "an integer");
   const std::string& t = n.scalar();
   long long x = 0;
@@ -151,8 +148,9 @@ void ConfigTraits<Interval>::read(const ConfigNode& n, Interval& v, const std::s
            "empty interval [" + formatNumber(v.lower) + ", " + formatNumber(v.upper) +
                "]: lower bound exceeds upper bound");
   if (v.lower == kInf || v.upper == -kInf)
-    failAt(n.mark(), path, "interval [" + formatNumber(v.lower) + ", " + formatNumber(v.upper) +
-                               "] contains no value");
+    failAt(n.mark(), path,
+           "interval [" + formatNumber(v.lower) + ", " + formatNumber(v.upper) +
+               "] contains no value");
 }
 
 ConfigNode ConfigTraits<Interval>::write(const Interval& v) {
@@ -216,8 +214,9 @@ void ReadVisitor::checkNumber(const ConfigNode& n, double v, const std::string& 
 std::string SchemaVisitor::checksText(const FieldOptions& o) {
   std::string s;
   if (o.min) s += std::string(o.min_exclusive ? "> " : ">= ") + formatNumber(*o.min);
-  if (o.max) s += std::string(s.empty() ? "" : ", ") + (o.max_exclusive ? "< " : "<= ") +
-                  formatNumber(*o.max);
+  if (o.max)
+    s += std::string(s.empty() ? "" : ", ") + (o.max_exclusive ? "< " : "<= ") +
+         formatNumber(*o.max);
   return s;
 }
 
@@ -281,8 +280,8 @@ void ComponentIo::read(const ConfigNode& n, ComponentConfig& c, const std::strin
       for (const auto& t : types)
         for (const auto& a : reg->aliases(t)) all.push_back(a);
       failAt(te->value.mark(), tpath,
-             "unknown " + kind + " type '" + name + "'" + didYouMean(name, all) +
-                 "; registered " + kind + " types: " + joinNames(types));
+             "unknown " + kind + " type '" + name + "'" + didYouMean(name, all) + "; registered " +
+                 kind + " types: " + joinNames(types));
     }
   } else if (!c.defaultType().empty()) {
     name = c.defaultType();
@@ -307,8 +306,10 @@ void ComponentIo::readMissing(ComponentConfig& c, const std::string& path, ReadC
 ConfigNode ComponentIo::write(const ComponentConfig& c) {
   ConfigNode m = ConfigNode::makeMap();
   m.set("type", ConfigNode::makeScalar(c.type.empty() ? c.defaultType() : c.type));
-  if (c.config)
-    for (const auto& e : c.config->write().entries()) m.set(e.key, e.value);
+  if (c.config) {
+    const ConfigNode fields = c.config->write();
+    for (const auto& e : fields.entries()) m.set(e.key, e.value);
+  }
   return m;
 }
 
@@ -360,8 +361,7 @@ std::unique_ptr<AnyConfig> RegistryBase::makeConfig(const std::string& type) con
   const Info* i = info(type);
   return i ? i->make() : nullptr;
 }
-SchemaRows RegistryBase::schema(const std::string& type, const RegistrySet* reg,
-                                int depth) const {
+SchemaRows RegistryBase::schema(const std::string& type, const RegistrySet* reg, int depth) const {
   SchemaRows rows;
   auto c = makeConfig(type);
   if (c) c->describe(rows, depth, reg);

@@ -56,7 +56,7 @@ struct FieldOptions {
   std::optional<double> max;
   bool min_exclusive = false;  ///< value > min instead of >=
   bool max_exclusive = false;
-  bool required = false;       ///< the key must be written (no default)
+  bool required = false;  ///< the key must be written (no default)
 };
 
 /// State shared by one reading pass.
@@ -97,18 +97,18 @@ struct NamedList {
 template <class E>
 struct EnumNames;
 template <class E>
-concept NamedEnum = std::is_enum_v<E> && requires { EnumNames<E>::names; };
+concept NamedEnum = std::is_enum_v<E> && requires {
+  EnumNames<E>::names;
+};
 
 template <class E>
-  requires NamedEnum<E>
-std::string_view enumName(E e) {
+requires NamedEnum<E> std::string_view enumName(E e) {
   for (const auto& [v, n] : EnumNames<E>::names)
     if (v == e) return n;
   return "?";
 }
 template <class E>
-  requires NamedEnum<E>
-std::vector<std::string> enumNames() {
+requires NamedEnum<E> std::vector<std::string> enumNames() {
   std::vector<std::string> out;
   for (const auto& [v, n] : EnumNames<E>::names) out.emplace_back(n);
   return out;
@@ -200,7 +200,7 @@ struct ConfigTraits<Interval> {
 };
 
 template <class E>
-  requires NamedEnum<E>
+requires NamedEnum<E>
 struct ConfigTraits<E> {
   static void read(const ConfigNode& n, E& v, const std::string& path, ReadContext&) {
     const auto names = enumNames<E>();
@@ -256,8 +256,7 @@ struct ConfigTraits<std::optional<T>> {
 
 template <class T>
 struct ConfigTraits<NamedList<T>> {
-  static void read(const ConfigNode& n, NamedList<T>& v, const std::string& path,
-                   ReadContext& ctx);
+  static void read(const ConfigNode& n, NamedList<T>& v, const std::string& path, ReadContext& ctx);
   static ConfigNode write(const NamedList<T>& v) {
     ConfigNode m = ConfigNode::makeMap();
     for (const auto& [k, x] : v.items) m.set(k, ConfigTraits<T>::write(x));
@@ -368,11 +367,13 @@ class SchemaVisitor {
 // Nested config structs
 
 template <class C>
-concept ConfigStruct = std::is_class_v<C> && requires(C& c, WriteVisitor& w) { c.visit(w); };
+concept ConfigStruct = std::is_class_v<C> && requires(C& c, WriteVisitor& w) {
+  c.visit(w);
+};
 
 /// Reads map `n` into `c` strictly (unknown keys rejected, then `c.validate(...)` if present).
 template <class C>
-  requires ConfigStruct<C>
+requires ConfigStruct<C>
 void readStruct(const ConfigNode& n, C& c, const std::string& path, ReadContext& ctx,
                 const std::vector<std::string>& extra_known = {}) {
   if (!n.isMap()) failType(n, path, "a map of keys");
@@ -384,8 +385,7 @@ void readStruct(const ConfigNode& n, C& c, const std::string& path, ReadContext&
 }
 
 template <class C>
-  requires ConfigStruct<C>
-ConfigNode writeStruct(const C& c) {
+requires ConfigStruct<C> ConfigNode writeStruct(const C& c) {
   WriteVisitor w;
   C copy = c;
   copy.visit(w);
@@ -393,7 +393,7 @@ ConfigNode writeStruct(const C& c) {
 }
 
 template <class C>
-  requires ConfigStruct<C>
+requires ConfigStruct<C>
 void describeStruct(SchemaRows& rows, int depth, const RegistrySet* reg) {
   C c{};
   SchemaVisitor s(rows, depth, reg);
@@ -401,7 +401,7 @@ void describeStruct(SchemaRows& rows, int depth, const RegistrySet* reg) {
 }
 
 template <class C>
-  requires ConfigStruct<C>
+requires ConfigStruct<C>
 struct ConfigTraits<C> {
   static void read(const ConfigNode& n, C& v, const std::string& path, ReadContext& ctx) {
     readStruct(n, v, path, ctx);
@@ -454,7 +454,8 @@ class ComponentConfig {
   ComponentConfig() = default;
   explicit ComponentConfig(std::string default_type) : default_type_(std::move(default_type)) {}
   ComponentConfig(const ComponentConfig& o)
-      : type(o.type), config(o.config ? o.config->clone() : nullptr),
+      : type(o.type),
+        config(o.config ? o.config->clone() : nullptr),
         default_type_(o.default_type_) {}
   ComponentConfig& operator=(const ComponentConfig& o) {
     if (this != &o) {
@@ -484,7 +485,7 @@ class ComponentConfig {
   }
   const std::string& defaultType() const { return default_type_; }
 
-  std::string type;                 ///< canonical registered type name
+  std::string type;  ///< canonical registered type name
   std::unique_ptr<AnyConfig> config;
 
  protected:
@@ -549,7 +550,6 @@ void ConfigTraits<std::vector<T>>::read(const ConfigNode& n, std::vector<T>& v,
     const ConfigNode& item = n.items()[i];
     if (ctx.marks) ctx.marks->record(p, path, item.mark(), item.mark());
     T x{};
-    if constexpr (std::is_base_of_v<ComponentConfig, T>) x = T();
     ConfigTraits<T>::read(item, x, p, ctx);
     v.push_back(std::move(x));
   }
@@ -562,8 +562,8 @@ void ConfigTraits<std::vector<T>>::nested(SchemaRows& rows, int depth, const Reg
 }
 
 template <class T>
-void ConfigTraits<NamedList<T>>::read(const ConfigNode& n, NamedList<T>& v,
-                                      const std::string& path, ReadContext& ctx) {
+void ConfigTraits<NamedList<T>>::read(const ConfigNode& n, NamedList<T>& v, const std::string& path,
+                                      ReadContext& ctx) {
   if (!n.isMap()) failType(n, path, "a map { name: value, ... }");
   v.items.clear();
   for (const auto& e : n.entries()) {

@@ -46,8 +46,7 @@ struct Loader {
       }
     const std::string label = file.lexically_normal().string();
     const std::string text =
-        readText(file, where.known() ? where : SourceMark{label, 0, 0}, path,
-                 where.known() ? "include: " : "");
+        readText(file, where.known() ? where : SourceMark{label, 0, 0}, path, "");
     ConfigNode root = parseYaml(text, label);
     if (root.isNull()) root = ConfigNode::makeMap({label, 1, 1});
     stack.push_back(canon);
@@ -88,8 +87,8 @@ struct Loader {
       const fs::path target = fs::path(name).is_absolute() ? fs::path(name) : base / name;
       ConfigNode frag = load(target, mark, ipath);
       if (!frag.isMap())
-        failAt(frag.mark(), "", "an included fragment must be a map of keys, got " +
-                                    std::string(frag.kindName()));
+        failAt(frag.mark(), "",
+               "an included fragment must be a map of keys, got " + std::string(frag.kindName()));
       mergeInto(merged, frag);
     }
     ConfigNode own = n;
@@ -106,8 +105,9 @@ ConfigNode loadConfigFile(const fs::path& file) {
   Loader l;
   ConfigNode root = l.load(file, SourceMark{}, "");
   if (!root.isMap())
-    failAt(root.mark(), "", "a task file must be a map of keys (name, plant, problem, ...), got " +
-                                std::string(root.kindName()));
+    failAt(root.mark(), "",
+           "a task file must be a map of keys (name, plant, problem, ...), got " +
+               std::string(root.kindName()));
   return root;
 }
 
@@ -177,11 +177,13 @@ void applyOverride(ConfigNode& root, const std::string& a, int index) {
       const size_t k = std::stoul(seg.substr(1, seg.size() - 2));
       const std::string here = indexPath(shown, k);
       if (!cur->isSequence())
-        failAt(pmark, here, "'" + (shown.empty() ? std::string("(top level)") : shown) +
-                                "' is " + cur->kindName() + ", not a list");
+        failAt(pmark, here,
+               "'" + (shown.empty() ? std::string("(top level)") : shown) + "' is " +
+                   cur->kindName() + ", not a list");
       if (k > cur->items().size() || (k == cur->items().size() && !last))
-        failAt(pmark, here, "index out of range (the list has " +
-                                std::to_string(cur->items().size()) + " items)");
+        failAt(
+            pmark, here,
+            "index out of range (the list has " + std::to_string(cur->items().size()) + " items)");
       shown = here;
       if (last) {
         if (k == cur->items().size())
@@ -198,8 +200,9 @@ void applyOverride(ConfigNode& root, const std::string& a, int index) {
       if (cur->isNull() && !shown.empty()) {
         *cur = ConfigNode::makeMap(pmark);
       } else {
-        failAt(pmark, here, "'" + (shown.empty() ? std::string("(top level)") : shown) + "' is " +
-                                cur->kindName() + ", not a map with keys");
+        failAt(pmark, here,
+               "'" + (shown.empty() ? std::string("(top level)") : shown) + "' is " +
+                   cur->kindName() + ", not a map with keys");
       }
     }
     shown = here;

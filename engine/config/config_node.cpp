@@ -52,10 +52,14 @@ ConfigNode ConfigNode::makeSequence(SourceMark m) {
 
 const char* ConfigNode::kindName() const {
   switch (kind_) {
-    case Kind::Null: return "nothing (null)";
-    case Kind::Scalar: return "a value";
-    case Kind::Map: return "a map";
-    case Kind::Sequence: return "a list";
+    case Kind::Null:
+      return "nothing (null)";
+    case Kind::Scalar:
+      return "a value";
+    case Kind::Map:
+      return "a map";
+    case Kind::Sequence:
+      return "a list";
   }
   return "?";
 }
@@ -100,8 +104,10 @@ std::vector<std::string> ConfigNode::keys() const {
 bool ConfigNode::sameAs(const ConfigNode& o) const {
   if (kind_ != o.kind_) return false;
   switch (kind_) {
-    case Kind::Null: return true;
-    case Kind::Scalar: return scalar_ == o.scalar_ && style_ == o.style_;
+    case Kind::Null:
+      return true;
+    case Kind::Scalar:
+      return scalar_ == o.scalar_ && style_ == o.style_;
     case Kind::Map:
       if (entries_.size() != o.entries_.size()) return false;
       for (size_t i = 0; i < entries_.size(); ++i)
@@ -132,14 +138,14 @@ ConfigNode convert(const YAML::Node& n, const std::string& file, int lo, int co,
   if (!m.known()) m = fallback;
   switch (n.Type()) {
     case YAML::NodeType::Undefined:
-    case YAML::NodeType::Null: return ConfigNode::makeNull(m);
+    case YAML::NodeType::Null:
+      return ConfigNode::makeNull(m);
     case YAML::NodeType::Scalar: {
       const std::string& tag = n.Tag();
       const bool quoted = !(tag == "?" || tag.empty() || tag == "tag:yaml.org,2002:int" ||
                             tag == "tag:yaml.org,2002:float" || tag == "tag:yaml.org,2002:bool");
-      return ConfigNode::makeScalar(n.Scalar(),
-                                    quoted ? ConfigNode::Style::Quoted : ConfigNode::Style::Plain,
-                                    m);
+      return ConfigNode::makeScalar(
+          n.Scalar(), quoted ? ConfigNode::Style::Quoted : ConfigNode::Style::Plain, m);
     }
     case YAML::NodeType::Sequence: {
       ConfigNode s = ConfigNode::makeSequence(m);
@@ -155,8 +161,8 @@ ConfigNode convert(const YAML::Node& n, const std::string& file, int lo, int co,
         const std::string key = it->first.Scalar();
         if (map.findEntry(key)) {
           const auto* prev = map.findEntry(key);
-          failAt(km, key, "duplicate key (first given at line " +
-                              std::to_string(prev->key_mark.line) + ")");
+          failAt(km, key,
+                 "duplicate key (first given at line " + std::to_string(prev->key_mark.line) + ")");
         }
         SourceMark vfallback = km;
         ConfigNode v = convert(it->second, file, lo, co, depth + 1, vfallback);
@@ -180,11 +186,21 @@ std::string quote(const std::string& s) {
   std::string out = "\"";
   for (unsigned char c : s) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
       default:
         if (c < 0x20) {
           char buf[8];

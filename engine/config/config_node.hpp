@@ -37,7 +37,8 @@ class ConfigError : public InputError {
 };
 
 /// Builds the one-line message `FILE:LINE:COL: KEY.PATH: what` (path omitted when empty).
-std::string locatedMessage(const SourceMark& mark, const std::string& path, const std::string& what);
+std::string locatedMessage(const SourceMark& mark, const std::string& path,
+                           const std::string& what);
 /// Throws a ConfigError with `locatedMessage`.
 [[noreturn]] void failAt(const SourceMark& mark, const std::string& path, const std::string& what);
 

@@ -89,9 +89,9 @@ SolverRegistry& solverRegistry(RegistrySet& reg);
 
 /// `problem.time`.
 struct TimeConfig {
-  double initial = 0.0;                 ///< s
+  double initial = 0.0;                   ///< s
   Interval final = Interval::fixed(1.0);  ///< s; an interval means a free final time
-  std::optional<double> final_guess;    ///< s; default: fixed value or interval midpoint
+  std::optional<double> final_guess;      ///< s; default: fixed value or interval midpoint
 
   template <class V>
   void visit(V& v) {
@@ -106,9 +106,9 @@ struct TimeConfig {
 
 /// `problem.guess`.
 struct GuessConfig {
-  FilePath file;              ///< CSV or .sto with a time column and named columns
-  FilePath result;            ///< a previous run folder (its states.csv and controls.csv)
-  NamedList<double> values;   ///< glob -> constant value (SI), applied before file/result
+  FilePath file;             ///< CSV or .sto with a time column and named columns
+  FilePath result;           ///< a previous run folder (its states.csv and controls.csv)
+  NamedList<double> values;  ///< glob -> constant value (SI), applied before file/result
 
   template <class V>
   void visit(V& v) {

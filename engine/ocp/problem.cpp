@@ -46,6 +46,14 @@ void Problem::validate() const {
         static_cast<int>(c.upper.size()) != c.fn->numOutputs())
       throw InputError("path constraint '" + c.name + "': bounds size mismatch");
   }
+  for (const auto& c : point_constraints) {
+    DYNOPT_ASSERT(c.fn && c.fn->numInputs() == pl.size(), "point constraint " + c.name);
+    if (!(c.tau >= 0.0 && c.tau <= 1.0))
+      throw InputError("point constraint '" + c.name + "': normalised time must be in [0, 1]");
+    if (static_cast<int>(c.lower.size()) != c.fn->numOutputs() ||
+        static_cast<int>(c.upper.size()) != c.fn->numOutputs())
+      throw InputError("point constraint '" + c.name + "': bounds size mismatch");
+  }
   for (const auto& c : endpoint_constraints) {
     DYNOPT_ASSERT(c.fn && c.fn->numInputs() == el.size(), "endpoint constraint " + c.name);
     if (static_cast<int>(c.lower.size()) != c.fn->numOutputs() ||
@@ -109,6 +117,10 @@ ProblemBuilder& ProblemBuilder::addCost(CostTerm c) {
 }
 ProblemBuilder& ProblemBuilder::addPathConstraint(PathConstraint c) {
   p_.path_constraints.push_back(std::move(c));
+  return *this;
+}
+ProblemBuilder& ProblemBuilder::addPointConstraint(PointConstraint c) {
+  p_.point_constraints.push_back(std::move(c));
   return *this;
 }
 ProblemBuilder& ProblemBuilder::addEndpointConstraint(EndpointConstraint c) {

@@ -27,6 +27,16 @@ struct CostTerm {
   PointFunctionPtr displacement;  ///< scalar endpoint function, for Normalisation::Displacement
 };
 
+/// lower <= g(w(t)) <= upper at one instant t = t0 + tau (tf - t0), tau in [0, 1] (an interior
+/// "event", e.g. the jaw fully open at half the cycle). Transcriptions require tau to fall on
+/// their grid.
+struct PointConstraint {
+  std::string name;
+  double tau = 0.5;     ///< normalised time (-)
+  PointFunctionPtr fn;  ///< point layout
+  std::vector<double> lower, upper;
+};
+
 /// lower <= c(e) <= upper on the endpoint input e.
 struct EndpointConstraint {
   std::string name;
@@ -55,6 +65,7 @@ class Problem {
   std::vector<CostTerm> costs;
   std::vector<PathConstraint> path_constraints;
   std::vector<EndpointConstraint> endpoint_constraints;
+  std::vector<PointConstraint> point_constraints;
 
   PointLayout pointLayout() const { return plant->pointLayout(); }
   EndpointLayout endpointLayout() const { return plant->endpointLayout(); }
@@ -82,6 +93,7 @@ class ProblemBuilder {
   ProblemBuilder& addCost(CostTerm c);
   ProblemBuilder& addPathConstraint(PathConstraint c);
   ProblemBuilder& addEndpointConstraint(EndpointConstraint c);
+  ProblemBuilder& addPointConstraint(PointConstraint c);
   /// Validates and returns the problem.
   Problem build() const;
   const Problem& current() const { return p_; }

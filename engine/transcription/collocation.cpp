@@ -173,6 +173,24 @@ DirectCollocation::DirectCollocation(const Problem& problem, const CollocationOp
       }
     }
 
+  // ---- point constraints at a given normalised time ---------------------------------------
+  for (const auto& pc : problem_.point_constraints) {
+    int at = -1;
+    for (int i = 0; i < npts; ++i)
+      if (std::abs(tau_[i] - pc.tau) < 1e-9) at = i;
+    if (at < 0)
+      throw InputError("point constraint '" + pc.name + "' at normalised time " +
+                       std::to_string(pc.tau) + " is not on the collocation grid; choose "
+                       "transcription.intervals so that it is (e.g. even for 0.5)");
+    const int e = nlp.addEval(pc.fn, pointInputs(at));
+    for (int r = 0; r < pc.fn->numOutputs(); ++r) {
+      const int a = nlp.addAggregate(1.0);
+      nlp.addTerm(a, e, r, Affine::constant(1.0));
+      nlp.addConstraintRow(a, "point/" + pc.name + "[" + std::to_string(r) + "]", pc.lower[r],
+                           pc.upper[r]);
+    }
+  }
+
   // ---- endpoint input ---------------------------------------------------------------------
   const EndpointLayout el = problem_.endpointLayout();
   std::vector<Affine> ein(el.size());

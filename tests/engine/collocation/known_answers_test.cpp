@@ -140,3 +140,26 @@ TEST(Derivatives, GoddardAndPathConstraintNlp) {
       EXPECT_TRUE(r.ok(1e-6)) << r.max_error << " at " << r.worst << " missing " << r.missing;
     }
 }
+
+TEST(PointConstraint, InteriorEventIsImposed) {
+  // Double integrator from rest at x = 0 back to rest at x = 0 in 1 s, forced through
+  // x(0.5) = 1. The problem is convex and symmetric about t = 0.5, so v(0.5) = 0 and each half
+  // is a rest-to-rest transfer of d = 1 in T = 0.5 s with J = 12 d^2 / T^3 = 96: J* = 192.
+  auto plant = tasks::makeDoubleIntegrator();
+  ProblemBuilder b(plant);
+  b.setTime({0.0, {1.0, 1.0}});
+  b.setBounds("?", {0.0, 0.0}, BoundsPart::Initial);  // x and v (not the control u)
+  b.setBounds("?", {0.0, 0.0}, BoundsPart::Final);
+  b.setBounds("u", {-1e3, 1e3}, BoundsPart::Initial);
+  b.setBounds("u", {-1e3, 1e3}, BoundsPart::Final);
+  b.setBounds("u", {-1e3, 1e3});
+  const auto pl = plant->pointLayout();
+  b.addCost({"effort", 1.0, CostKind::Integral,
+             makePowerSum(pl.size(), {{pl.u(0), 1.0, 0.0}}, 2.0, 0.0, "u^2")});
+  b.addPointConstraint({"x_mid", 0.5, makeLinearFunction(pl.size(), {{0.0, {{pl.x(0), 1.0}}}}, "x"),
+                        {1.0}, {1.0}});
+  const Problem p = b.build();
+  EXPECT_NEAR(solveObjective(p, CollocationScheme::HermiteSimpson, 20, HessianMode::Exact), 192.0,
+              192.0 * 1e-8);
+  EXPECT_THROW(DirectCollocation(p, {CollocationScheme::Trapezoidal, 7}), InputError);
+}

@@ -1,0 +1,35 @@
+#pragma once
+/// \file result_writer.hpp
+/// One folder per run, written atomically.
+///
+/// Files: `summary.json`, `states.csv`, `controls.csv`, `solution.sto` (optional, OpenSim
+/// storage of states and controls), `iterations.csv` (the iteration log) and
+/// `config.resolved.yaml` (the task with every default filled in).
+///
+/// Atomicity: everything is written into a hidden temporary sibling `.NAME.tmp-PID-N`, flushed
+/// to disk, then renamed onto NAME with `renameat2(RENAME_NOREPLACE)`, so the folder either
+/// appears complete or not at all, and an existing folder is never overwritten. With `force`,
+/// an existing folder is swapped out atomically (`RENAME_EXCHANGE`) and then deleted.
+#include <filesystem>
+#include <string>
+
+#include "engine/io/solution.hpp"
+
+namespace dynopt {
+
+struct ResultOptions {
+  bool write_sto = true;
+  bool force = false;  ///< replace an existing folder
+};
+
+/// Throws InputError if `dir` exists (and `force` is false) or is not a directory.
+void checkResultFolder(const std::filesystem::path& dir, bool force);
+
+/// summary.json text.
+std::string summaryJson(const Solution& s);
+
+/// Writes the run folder atomically. Throws InputError if it exists without `force`.
+void writeResultFolder(const std::filesystem::path& dir, const Solution& s,
+                       const std::string& resolved_yaml, const ResultOptions& opt);
+
+}  // namespace dynopt

@@ -1,0 +1,47 @@
+#pragma once
+/// \file solution.hpp
+/// `Solution`: everything one run produced — status, objective and its terms, violation,
+/// timings, problem size, the trajectory and the iteration log.
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/function/derivative_check.hpp"
+#include "engine/io/trajectory.hpp"
+#include "engine/solver/ipopt_solver.hpp"
+
+namespace dynopt {
+
+/// Size of the NLP handed to the solver.
+struct ProblemSize {
+  int variables = 0;
+  int constraints = 0;
+  long jacobian_nonzeros = 0;
+  long hessian_nonzeros = 0;  ///< lower triangle; 0 with a limited-memory Hessian
+};
+
+struct Solution {
+  std::string name;    ///< task name
+  std::string status;  ///< toString(SolveStatus): converged, max_iterations, interrupted...
+  bool converged = false;
+  int ipopt_status = 0;  ///< Ipopt ApplicationReturnStatus code
+  std::string ipopt_status_name;
+  double objective = 0.0;  ///< sum of the weighted, normalised cost terms
+  std::vector<std::pair<std::string, double>> cost_terms;
+  double max_constraint_violation = 0.0;    ///< constraints and bounds, NLP scaled units
+  double ipopt_constraint_violation = 0.0;  ///< Ipopt's own (scaled) final violation
+  int iterations = 0;
+  double solve_seconds = 0.0;  ///< wall time of the solve
+  double eval_seconds = 0.0;   ///< time spent in NLP evaluations
+  double setup_seconds = 0.0;  ///< building plant, problem, transcription and guess
+  double final_time = 0.0;     ///< s
+  ProblemSize size;
+  std::string plant, transcription, hessian;
+  std::string task_file;
+  Trajectory trajectory;
+  std::vector<IterationRecord> log;
+  std::optional<DerivativeReport> derivative_check;
+};
+
+}  // namespace dynopt

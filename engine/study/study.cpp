@@ -1,0 +1,381 @@
+#include "engine/study/study.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "engine/config/config_node.hpp"
+#include "engine/core/timer.hpp"
+#include "engine/io/result_writer.hpp"
+#include "engine/io/table_io.hpp"
+
+namespace dynopt {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string boundsText(const Bounds& b) {
+  if (b.lower == b.upper) return "= " + formatNumber(b.lower);
+  if (b.lower == -kInf && b.upper == kInf) return "free";
+  return "[" + formatNumber(b.lower) + ", " + formatNumber(b.upper) + "]";
+}
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+/// Makes names unique: "a", "a" -> "a", "a#2".
+void uniquify(std::vector<std::string>& names) {
+  std::map<std::string, int> seen;
+  for (auto& n : names) {
+    const int k = ++seen[n];
+    if (k > 1) n += "#" + std::to_string(k);
+  }
+}
+
+/// Runs f; a plain InputError (no location yet) is re-thrown at `path`.
+template <class F>
+auto located(const SourceMap& marks, const std::string& path, F&& f) {
+  try {
+    return f();
+  } catch (const ConfigError&) {
+    throw;
+  } catch (const InputError& e) {
+    marks.fail(path, e.what());
+  }
+}
+
+}  // namespace
+
+Study::Study(const LoadedTask& task, const RegistrySet& reg, LogSink log)
+    : task_(task), log_(std::move(log)) {
+  Stopwatch sw;
+  buildProblem(reg);
+  buildGuess();
+  setup_seconds_ = sw.seconds();
+}
+
+Study::~Study() = default;
+
+void Study::log(const std::string& line) const {
+  if (log_)
+    log_(line);
+  else
+    std::cerr << line << '\n';
+}
+
+void Study::buildProblem(const RegistrySet& reg) {
+  const TaskConfig& c = task_.config;
+  const SourceMap& m = task_.marks;
+
+  PlantContext pctx;
+  pctx.marks = &m;
+  pctx.path = "plant";
+  pctx.base_dir = task_.file.has_parent_path() ? task_.file.parent_path() : fs::path(".");
+  plant_ = reg.get<PlantPtr, PlantContext>().build(c.plant, pctx, &m, "plant");
+  if (!plant_) throw InternalError("plant builder returned nothing");
+
+  ProblemBuilder b(plant_);
+  b.setTime(c.problem.time.spec());
+  const auto applyBounds = [&](const NamedList<Interval>& list, const std::string& key,
+                               BoundsPart part) {
+    for (const auto& [glob, iv] : list.items)
+      located(m, joinPath("problem." + key, glob),
+              [&] { return b.setBounds(glob, iv.bounds(), part); });
+  };
+  applyBounds(c.problem.bounds, "bounds", BoundsPart::All);
+  applyBounds(c.problem.initial, "initial", BoundsPart::Initial);
+  applyBounds(c.problem.final, "final", BoundsPart::Final);
+  for (const auto& [glob, v] : c.problem.guess.values.items)
+    located(m, joinPath("problem.guess.values", glob), [&] { return b.setGuess(glob, v); });
+
+  // costs and constraints
+  GoalContext g;
+  g.marks = &m;
+  g.plant = plant_.get();
+  std::vector<CostTerm> costs;
+  for (size_t i = 0; i < c.problem.costs.size(); ++i) {
+    g.path = indexPath("problem.costs", i);
+    CostTerm t = reg.get<CostTerm, GoalContext>().build(c.problem.costs[i], g, &m, g.path);
+    if (t.name.empty()) t.name = c.problem.costs[i].type;
+    costs.push_back(std::move(t));
+  }
+  std::vector<std::string> names;
+  for (const auto& t : costs) names.push_back(t.name);
+  uniquify(names);
+  for (size_t i = 0; i < costs.size(); ++i) {
+    costs[i].name = names[i];
+    b.addCost(std::move(costs[i]));
+  }
+  std::vector<PathConstraint> paths;
+  for (size_t i = 0; i < c.problem.path_constraints.size(); ++i) {
+    g.path = indexPath("problem.path_constraints", i);
+    paths.push_back(
+        reg.get<PathConstraint, GoalContext>().build(c.problem.path_constraints[i], g, &m, g.path));
+  }
+  names.clear();
+  for (const auto& p : paths) names.push_back(p.name);
+  uniquify(names);
+  for (size_t i = 0; i < paths.size(); ++i) {
+    paths[i].name = names[i];
+    b.addPathConstraint(std::move(paths[i]));
+  }
+  std::vector<EndpointConstraint> ends;
+  for (size_t i = 0; i < c.problem.endpoint_constraints.size(); ++i) {
+    g.path = indexPath("problem.endpoint_constraints", i);
+    ends.push_back(reg.get<EndpointConstraint, GoalContext>().build(
+        c.problem.endpoint_constraints[i], g, &m, g.path));
+  }
+  names.clear();
+  for (const auto& e : ends) names.push_back(e.name);
+  uniquify(names);
+  for (size_t i = 0; i < ends.size(); ++i) {
+    ends[i].name = names[i];
+    b.addEndpointConstraint(std::move(ends[i]));
+  }
+  problem_ = located(m, "problem", [&] { return b.build(); });
+
+  // solver options first: the transcription needs to know the Hessian mode
+  SolverContext sctx;
+  sctx.marks = &m;
+  sctx.path = "solver";
+  ipopt_ = reg.get<IpoptOptions, SolverContext>().build(c.solver, sctx, &m, "solver");
+
+  TranscriptionContext tctx;
+  tctx.marks = &m;
+  tctx.path = "transcription";
+  tctx.problem = &problem_;
+  tctx.hessian = ipopt_.hessian;
+  transcription_ = reg.get<TranscriptionPtr, TranscriptionContext>().build(c.transcription, tctx,
+                                                                           &m, "transcription");
+  if (!transcription_) throw InternalError("transcription builder returned nothing");
+  if (ipopt_.hessian == HessianMode::Exact && !transcription_->nlp().hasHessian())
+    m.fail(m.has("solver.hessian") ? "solver.hessian" : "solver",
+           "an exact Hessian is not available for this plant/transcription (" +
+               c.transcription.type + "); set solver.hessian: limited_memory");
+}
+
+void Study::buildGuess() {
+  const GuessConfig& g = task_.config.problem.guess;
+  const SourceMap& m = task_.marks;
+  std::vector<Table> tables;
+  std::string key;
+  if (!g.file.empty()) {
+    key = "problem.guess.file";
+    std::error_code ec;
+    if (!fs::is_regular_file(g.file.path, ec))
+      m.fail(key, "cannot read the guess file '" + g.file.path + "' (" +
+                      (fs::exists(g.file.path, ec) ? "not a regular file" : "no such file") + ")");
+    try {
+      tables.push_back(readTable(g.file.path));
+    } catch (const InputError& e) {
+      throw ConfigError(std::string(e.what()) + " (guess file of " + m.key(key).str() + ": " + key +
+                        ")");
+    }
+    guess_source_ = "file " + g.file.path;
+  } else if (!g.result.empty()) {
+    key = "problem.guess.result";
+    std::error_code ec;
+    if (!fs::is_directory(g.result.path, ec))
+      m.fail(key, "'" + g.result.path + "' is not a results folder");
+    for (const char* f : {"states.csv", "controls.csv"}) {
+      const fs::path p = fs::path(g.result.path) / f;
+      if (!fs::is_regular_file(p, ec)) m.fail(key, "the results folder has no " + std::string(f));
+      try {
+        tables.push_back(readTable(p));
+      } catch (const InputError& e) {
+        throw ConfigError(std::string(e.what()) + " (guess of " + m.key(key).str() + ": " + key +
+                          ")");
+      }
+    }
+    guess_source_ = "result folder " + g.result.path;
+  }
+  if (tables.empty()) {
+    if (!g.values.empty()) guess_source_ = "bound midpoints and constant values";
+    return;
+  }
+  std::vector<std::string> sn, cn;
+  for (const auto& v : problem_.states) sn.push_back(v.name);
+  for (const auto& v : problem_.controls) cn.push_back(v.name);
+  int matched = 0;
+  const Trajectory tr = trajectoryFromTables(tables, sn, cn, &matched);
+  if (matched == 0) {
+    std::string cols;
+    for (const auto& t : tables)
+      for (size_t k = 1; k < t.columns.size(); ++k)
+        cols += (cols.empty() ? "" : ", ") + t.columns[k];
+    m.fail(key, "no column names a state or control of the plant (columns: " + cols + ")");
+  }
+  transcription_->setGuess(tr);
+}
+
+ProblemSize Study::size() const {
+  Nlp& nlp = transcription_->nlp();
+  ProblemSize s;
+  s.variables = nlp.numVariables();
+  s.constraints = nlp.numConstraints();
+  s.jacobian_nonzeros = static_cast<long>(nlp.jacobianStructure().size());
+  s.hessian_nonzeros = ipopt_.hessian == HessianMode::Exact && nlp.hasHessian()
+                           ? static_cast<long>(nlp.hessianStructure().size())
+                           : 0;
+  return s;
+}
+
+std::string Study::describe() const {
+  const TaskConfig& c = task_.config;
+  std::ostringstream os;
+  os << "task: " << c.name << " (" << task_.file.string() << ")\n";
+  os << "plant: " << c.plant.type;
+  if (!plant_->summary().empty()) os << " - " << plant_->summary();
+  os << "\n";
+  const auto& t = problem_.time;
+  os << "time: t0 = " << formatNumber(t.initial) << " s, tf ";
+  if (t.isFree())
+    os << "free in [" << formatNumber(t.final.lower) << ", " << formatNumber(t.final.upper)
+       << "] s, guess " << formatNumber(t.guess()) << " s\n";
+  else
+    os << "= " << formatNumber(t.final.lower) << " s\n";
+  const auto table = [&](const char* title, const std::vector<VariableInfo>& vs, bool ends) {
+    os << title << " (" << vs.size() << "):\n";
+    size_t w = 4;
+    for (const auto& v : vs) w = std::max(w, v.name.size());
+    for (const auto& v : vs) {
+      std::string n = v.name;
+      n.resize(w, ' ');
+      std::string u = v.unit.empty() ? "-" : v.unit;
+      u.resize(std::max<size_t>(u.size(), 6), ' ');
+      os << "  " << n << "  " << u << "  bounds " << boundsText(v.bounds);
+      if (ends) {
+        const Bounds i = v.bounds.intersect(v.initial), f = v.bounds.intersect(v.final);
+        os << "  initial " << boundsText(i) << "  final " << boundsText(f);
+      }
+      if (!std::isnan(v.guess)) os << "  guess " << formatNumber(v.guess);
+      os << "\n";
+    }
+  };
+  table("states", problem_.states, true);
+  table("controls", problem_.controls, true);
+  table("parameters", problem_.parameters, false);
+  const auto outs = plant_->outputNames();
+  if (!outs.empty()) {
+    os << "plant outputs:";
+    for (const auto& o : outs) os << " " << o << " (" << plant_->outputUnit(o) << ")";
+    os << "\n";
+  }
+  os << "costs (" << problem_.costs.size() << "):\n";
+  for (const auto& k : problem_.costs) {
+    os << "  " << k.name << ": " << (k.kind == CostKind::Integral ? "integral" : "endpoint")
+       << ", weight " << formatNumber(k.weight) << ", normalise "
+       << (k.normalise == Normalisation::None       ? "none"
+           : k.normalise == Normalisation::Duration ? "duration"
+                                                    : "displacement")
+       << "\n";
+  }
+  os << "path constraints (" << problem_.path_constraints.size() << "):\n";
+  for (const auto& p : problem_.path_constraints)
+    os << "  " << p.name << ": " << p.fn->numOutputs() << " row(s) per mesh point\n";
+  os << "endpoint constraints (" << problem_.endpoint_constraints.size() << "):\n";
+  for (const auto& p : problem_.endpoint_constraints)
+    os << "  " << p.name << ": " << p.fn->numOutputs() << " row(s)\n";
+  os << "initial guess: " << guess_source_ << "\n";
+  os << "transcription: " << transcription_->layoutSummary();
+  const std::string ls = transcription_->layoutSummary();
+  if (ls.empty() || ls.back() != '\n') os << "\n";
+  os << "solver: ipopt, hessian "
+     << (ipopt_.hessian == HessianMode::Exact ? "exact" : "limited_memory") << ", tolerance "
+     << formatNumber(ipopt_.tolerance) << ", max_iterations " << ipopt_.max_iterations << "\n";
+  const ProblemSize s = size();
+  os << "NLP: " << s.variables << " variables, " << s.constraints << " constraints, "
+     << s.jacobian_nonzeros << " Jacobian non-zeros, " << s.hessian_nonzeros
+     << " Hessian non-zeros\n";
+  return os.str();
+}
+
+DerivativeReport Study::checkDerivatives() {
+  Nlp& nlp = transcription_->nlp();
+  std::vector<double> z(nlp.numVariables());
+  nlp.startPoint(z.data());
+  Stopwatch sw;
+  DerivativeReport r = checkNlp(nlp, z);
+  log("derivative check at the start point: max relative error " + fmt("%.3e", r.max_error) +
+      " over " + std::to_string(r.checked) + " entries, " + std::to_string(r.missing) +
+      " undeclared non-zeros" + (r.worst.empty() ? "" : "; worst " + r.worst) + " (" +
+      fmt("%.2f", sw.seconds()) + " s)" + (r.ok(1e-6) ? "" : "  ** exceeds 1e-6 **"));
+  derivative_report_ = r;
+  return r;
+}
+
+Solution Study::solve() {
+  Nlp& nlp = transcription_->nlp();
+  IpoptSolver solver(ipopt_);
+  solver.progress_sink = [this](const std::string& l) { log(l); };
+  const ProblemSize sz = size();
+  log("dynopt: solving '" + task_.config.name + "': " + std::to_string(sz.variables) +
+      " variables, " + std::to_string(sz.constraints) + " constraints, " +
+      task_.config.transcription.type + ", hessian " +
+      (ipopt_.hessian == HessianMode::Exact ? "exact" : "limited_memory"));
+  const NlpResult r = located(task_.marks, "solver", [&] { return solver.solve(nlp); });
+
+  Solution s;
+  s.name = task_.config.name;
+  s.status = toString(r.status);
+  s.converged = r.converged();
+  s.ipopt_status = r.ipopt_status;
+  s.ipopt_status_name = r.ipopt_message;
+  s.objective = nlp.objective(r.z.data());
+  s.cost_terms = transcription_->costTerms(r.z.data());
+  s.max_constraint_violation = transcription_->maxViolation(r.z.data());
+  s.ipopt_constraint_violation = r.constraint_violation;
+  s.iterations = r.iterations;
+  s.solve_seconds = r.wall_seconds;
+  s.eval_seconds = r.nlp_eval_seconds;
+  s.setup_seconds = setup_seconds_;
+  s.final_time = transcription_->finalTime(r.z.data());
+  s.size = sz;
+  s.plant = task_.config.plant.type;
+  s.transcription = task_.config.transcription.type;
+  s.hessian = ipopt_.hessian == HessianMode::Exact ? "exact" : "limited_memory";
+  s.task_file = task_.file.string();
+  s.trajectory = transcription_->unpack(r.z.data());
+  s.log = r.log;
+  s.derivative_check = derivative_report_;
+  log("dynopt: " + s.status + " (" + s.ipopt_status_name + ") after " +
+      std::to_string(s.iterations) + " iterations; objective " + fmt("%.10g", s.objective) +
+      ", max violation " + fmt("%.2e", s.max_constraint_violation) + ", " +
+      fmt("%.3f", s.solve_seconds) + " s (NLP evaluations " + fmt("%.3f", s.eval_seconds) + " s)");
+  return s;
+}
+
+RunOutcome runTask(const LoadedTask& task, const RegistrySet& reg, const RunOptions& opt) {
+  const fs::path dir = task.config.output.dir;
+  try {
+    checkResultFolder(dir, opt.force);
+  } catch (const ConfigError&) {
+    throw;
+  } catch (const InputError& e) {
+    throw ConfigError(locatedMessage(task.marks.key("output.dir"), "output.dir", e.what()));
+  }
+  Study study(task, reg, opt.log);
+  if (opt.check_derivatives) study.checkDerivatives();
+  RunOutcome out;
+  out.solution = study.solve();
+  out.dir = dir;
+  ResultOptions ro;
+  ro.write_sto = task.config.output.write_sto;
+  ro.force = opt.force;
+  writeResultFolder(dir, out.solution, resolvedYaml(task.config), ro);
+  const std::string line = "dynopt: results written to " + dir.string();
+  if (opt.log)
+    opt.log(line);
+  else
+    std::cerr << line << '\n';
+  out.exit_code = out.solution.converged ? 0 : 3;
+  return out;
+}
+
+}  // namespace dynopt

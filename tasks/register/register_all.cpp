@@ -1,0 +1,13 @@
+#include "tasks/register/register_all.hpp"
+
+#include "engine/components/register_engine.hpp"
+#include "tasks/examples/register_examples.hpp"
+
+namespace dynopt {
+
+void registerAll(RegistrySet& reg) {
+  registerEngine(reg);
+  tasks::registerExamples(reg);
+}
+
+}  // namespace dynopt

@@ -1,0 +1,12 @@
+#pragma once
+/// \file register_all.hpp
+/// `registerAll`: every module's registration function, in dependency order. Called once by
+/// the `dynopt` tool and by tests that need the full component set.
+namespace dynopt {
+
+class RegistrySet;
+
+/// Registers the engine components and the example plants (later: bodies, tasks, speech).
+void registerAll(RegistrySet& reg);
+
+}  // namespace dynopt
