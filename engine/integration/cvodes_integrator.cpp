@@ -271,7 +271,8 @@ struct CvodesIntegrator::Impl {
     for (int j = 0; j < ns; ++j) {
       Eigen::Map<const Eigen::VectorXd> s(N_VGetArrayPointer(yS[j]), nx);
       Eigen::Map<Eigen::VectorXd> o(N_VGetArrayPointer(out[j]), rows);
-      o.noalias() = Tm * (d.jx * s);
+      o.noalias() = d.jx * s;  // GEMV straight into CVODES's vector, no temporary
+      o *= Tm;
       if (j < nx) continue;                  // initial-state column
       if (j < node_end) {                    // control-node column: du/dU = hat weight
         const int jj = j - node0;
@@ -366,6 +367,9 @@ struct CvodesIntegrator::Impl {
     s->nq = nq;
     s->y = N_VNew_Serial(nx, ctx);
     if (!s->y) throw InternalError("N_VNew_Serial failed");
+    // Fused vector operations (one call per sensitivity array instead of one per vector):
+    // CVODES's time on small plants is dominated by N_Vector call overhead.
+    N_VEnableFusedOps_Serial(s->y, SUNTRUE);
     N_VConst(0.0, s->y);
     s->cv = CVodeCreate(CV_BDF, ctx);
     if (!s->cv) throw InternalError("CVodeCreate failed");
@@ -375,6 +379,7 @@ struct CvodesIntegrator::Impl {
     check(CVodeSStolerances(s->cv, opt.rtol, opt.atol), "CVodeSStolerances");
     check(CVodeSetMaxNumSteps(s->cv, opt.max_steps), "CVodeSetMaxNumSteps");
     check(CVodeSetMaxOrd(s->cv, opt.max_order), "CVodeSetMaxOrd");
+    if (opt.min_step > 0.0) check(CVodeSetMinStep(s->cv, opt.min_step), "CVodeSetMinStep");
     s->J = SUNDenseMatrix(nx, nx, ctx);
     s->LS = SUNLinSol_Dense(s->y, s->J, ctx);
     if (!s->J || !s->LS) throw InternalError("dense matrix / linear solver creation failed");
@@ -382,6 +387,7 @@ struct CvodesIntegrator::Impl {
     check(CVodeSetJacFn(s->cv, cbJac), "CVodeSetJacFn");
     if (nq > 0) {
       s->q = N_VNew_Serial(nq, ctx);
+      N_VEnableFusedOps_Serial(s->q, SUNTRUE);
       N_VConst(0.0, s->q);
       check(CVodeQuadInit(s->cv, cbQuad, s->q), "CVodeQuadInit");
       check(CVodeQuadSStolerances(s->cv, opt.rtol, opt.atol), "CVodeQuadSStolerances");
@@ -507,6 +513,7 @@ IntegrationResult CvodesIntegrator::integrate(const IntegrationRequest& rq,
     size_t next_out = 0;
     sunrealtype t_ret = rq.tau_a;
     const int seg_lo = first, seg_hi = first + count - 2;
+    bool started = false;
     for (int seg = seg_lo; seg <= seg_hi; ++seg) {
       const double s0 = seg == seg_lo ? rq.tau_a : u.tau[seg];
       const double s1 = seg == seg_hi ? rq.tau_b : u.tau[seg + 1];
@@ -514,37 +521,61 @@ IntegrationResult CvodesIntegrator::integrate(const IntegrationRequest& rq,
       im.seg = seg;
       im.fj_ok = im.lj_ok = false;
       // restart the BDF history at the kink with the current values
-      im.check(CVodeReInit(cv, s0, s.y), "CVodeReInit");
-      if (nq > 0) im.check(CVodeQuadReInit(cv, s.q), "CVodeQuadReInit");
-      if (ns > 0) {
-        im.check(CVodeSensReInit(cv, im.opt.staggered ? CV_STAGGERED : CV_SIMULTANEOUS, s.yS),
-                 "CVodeSensReInit");
-        if (nq > 0) im.check(CVodeQuadSensReInit(cv, s.qS), "CVodeQuadSensReInit");
+      if (!started || im.opt.restart_at_nodes) {
+        started = true;
+        im.check(CVodeReInit(cv, s0, s.y), "CVodeReInit");
+        if (nq > 0) im.check(CVodeQuadReInit(cv, s.q), "CVodeQuadReInit");
+        if (ns > 0) {
+          im.check(CVodeSensReInit(cv, im.opt.staggered ? CV_STAGGERED : CV_SIMULTANEOUS, s.yS),
+                   "CVodeSensReInit");
+          if (nq > 0) im.check(CVodeQuadSensReInit(cv, s.qS), "CVodeQuadSensReInit");
+        }
       }
       im.check(CVodeSetStopTime(cv, s1), "CVodeSetStopTime");
       ++res.segments;
-      // dense output at requested times inside this sub-interval
-      while (next_out < nout && rq.output_tau[next_out] <= s1 + kTauEps &&
-             !(seg == seg_hi && rq.output_tau[next_out] >= s1 - kTauEps)) {
-        const double to = std::min(rq.output_tau[next_out], s1);
-        im.check(CVode(cv, to, s.y, &t_ret, CV_NORMAL), "CVode");
-        copyState(res.x_out[next_out]);
-        if (ns > 0) {
-          im.check(CVodeGetSens(cv, &t_ret, s.yS), "CVodeGetSens");
-          copySens(s.yS, nx, res.S_out[next_out]);
+      // Step to the end of the sub-interval one step at a time (CV_ONE_STEP up to the stop
+      // time). Outputs inside a completed step come from the Nordsieck interpolant
+      // (CVodeGetDky / CVodeGetSensDky), so output times never change the step sequence: an
+      // integration with or without outputs produces bit-identical end values.
+      // CVODES's mxstep only counts steps within one CV_NORMAL call, so the step limit is
+      // enforced here.
+      int flag = CV_SUCCESS;
+      long seg_steps = 0;
+      t_ret = s0;
+      while (flag != CV_TSTOP_RETURN && t_ret < s1) {
+        if (++seg_steps > im.opt.max_steps)
+          throw CvodesError(CV_TOO_MUCH_WORK, "CVode",
+                            "at tau = " + std::to_string(t_ret) + ", " +
+                                std::to_string(im.opt.max_steps) +
+                                " steps taken before reaching the next control node at tau = " +
+                                std::to_string(s1));
+        flag = CVode(cv, s1, s.y, &t_ret, CV_ONE_STEP);
+        im.check(flag, "CVode");
+        while (next_out < nout && rq.output_tau[next_out] <= t_ret + kTauEps) {
+          const double to = std::min(rq.output_tau[next_out], static_cast<double>(t_ret));
+          im.check(CVodeGetDky(cv, to, 0, s.y), "CVodeGetDky");
+          copyState(res.x_out[next_out]);
+          if (ns > 0) {
+            im.check(CVodeGetSensDky(cv, to, 0, s.yS), "CVodeGetSensDky");
+            copySens(s.yS, nx, res.S_out[next_out]);
+          }
+          ++next_out;
         }
-        ++next_out;
       }
-      im.check(CVode(cv, s1, s.y, &t_ret, CV_NORMAL), "CVode");
+      im.check(CVodeGetDky(cv, t_ret, 0, s.y), "CVodeGetDky");  // y at the stop time
       if (ns > 0) im.check(CVodeGetSens(cv, &t_ret, s.yS), "CVodeGetSens");
       if (nq > 0) im.check(CVodeGetQuad(cv, &t_ret, s.q), "CVodeGetQuad");
       if (nq > 0 && ns > 0) im.check(CVodeGetQuadSens(cv, &t_ret, s.qS), "CVodeGetQuadSens");
-      long nst = 0, nfe = 0, nfeS = 0;
-      CVodeGetNumSteps(cv, &nst);
-      CVodeGetNumRhsEvals(cv, &nfe);
-      if (ns > 0) CVodeGetNumRhsEvalsSens(cv, &nfeS);
-      res.steps += nst;
-      res.rhs_evals += nfe + nfeS;
+      // counters are cumulative since the last (re)initialisation
+      const bool restarts_next = seg == seg_hi || im.opt.restart_at_nodes;
+      if (restarts_next) {
+        long nst = 0, nfe = 0, nfeS = 0;
+        CVodeGetNumSteps(cv, &nst);
+        CVodeGetNumRhsEvals(cv, &nfe);
+        if (ns > 0) CVodeGetNumRhsEvalsSens(cv, &nfeS);
+        res.steps += nst;
+        res.rhs_evals += nfe + nfeS;
+      }
     }
     copyState(res.x_b);
     // outputs at tau_b itself

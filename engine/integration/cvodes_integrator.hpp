@@ -36,8 +36,10 @@
 /// by node sub-interval: the stop time is set to the next node (`CVodeSetStopTime`) and the
 /// integrator is re-initialised there (`CVodeReInit`, `CVodeSensReInit`, `CVodeQuadReInit`,
 /// `CVodeQuadSensReInit`) with the current state, quadratures and sensitivities, so no BDF step
-/// and no interpolating polynomial ever spans a kink. Requested output times inside a
-/// sub-interval are served by CVODES's dense output (CV_NORMAL) without stopping.
+/// and no interpolating polynomial ever spans a kink. Within a sub-interval CVODES steps in
+/// CV_ONE_STEP mode; requested output times are served from the interpolant of the step that
+/// covers them (`CVodeGetDky`, `CVodeGetSensDky`), so outputs never alter the step sequence and
+/// the end values do not depend on which outputs were asked for.
 ///
 /// **Errors.** A negative CVODES flag becomes a `CvodesError` carrying the flag name
 /// (`CVodeGetReturnFlagName`) and CVODES's message (captured by an error handler, so nothing is
@@ -70,9 +72,19 @@ class CvodesError : public std::runtime_error {
 struct CvodesOptions {
   double rtol = 1e-8;        ///< relative tolerance (states, quadratures, sensitivities)
   double atol = 1e-10;       ///< absolute tolerance, in the units of each state / quadrature
-  long max_steps = 200000;   ///< per node sub-interval (CVodeSetMaxNumSteps; CVODES default 500)
+  /// Steps allowed per node sub-interval (CVODES's own mxstep defaults to 500); exceeding it
+  /// throws CvodesError with CV_TOO_MUCH_WORK.
+  long max_steps = 200000;
+  /// Smallest step in normalised time (CVodeSetMinStep). Steps below 1e-12 of the horizon are
+  /// meaningless; the limit makes a doomed integration (finite-time blow-up at a bad NLP trial
+  /// point) fail fast instead of halving h down to 1e-125.
+  double min_step = 1e-12;
   int max_order = 5;         ///< BDF order limit (1..5)
   bool staggered = true;     ///< CV_STAGGERED sensitivity corrector, else CV_SIMULTANEOUS
+  /// Re-initialise CVODES at every control node (restart at order 1 across the kink). When
+  /// false the integrator only stops at the nodes and keeps its BDF history (measured in
+  /// bench_shooting; the default restart is the safe choice for a C0 right-hand side).
+  bool restart_at_nodes = true;
 };
 
 /// Piecewise-linear control through the nodes (tau[m], values.row(m)) on normalised time.

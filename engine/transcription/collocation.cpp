@@ -1,6 +1,7 @@
 #include "engine/transcription/collocation.hpp"
 
 #include "engine/core/names.hpp"
+#include "engine/transcription/scaling.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,34 +9,6 @@
 
 namespace dynopt {
 
-namespace {
-/// Scale and offset from bounds (Moco-style): finite bounds map to [-0.5, 0.5].
-void scaleFromBounds(const Bounds& b, double fallback, double& scale, double& offset) {
-  if (b.isFinite() && b.upper > b.lower) {
-    scale = b.upper - b.lower;
-    offset = 0.5 * (b.upper + b.lower);
-  } else if (b.isFixed()) {
-    scale = std::max(fallback, 1e-12);
-    offset = b.lower;
-  } else {
-    scale = fallback;
-    offset = 0.0;
-  }
-}
-
-double midpointGuess(const VariableInfo& v, double tau) {
-  if (!std::isnan(v.guess)) return v.guess;
-  const Bounds b0 = v.bounds.intersect(v.initial);
-  const Bounds b1 = v.bounds.intersect(v.final);
-  auto mid = [&](const Bounds& b) {
-    if (b.isFinite()) return 0.5 * (b.lower + b.upper);
-    if (b.lower > -kInf) return b.lower;
-    if (b.upper < kInf) return b.upper;
-    return 0.0;
-  };
-  return (1.0 - tau) * mid(b0) + tau * mid(b1);
-}
-}  // namespace
 
 DirectCollocation::DirectCollocation(const Problem& problem, const CollocationOptions& opt)
     : problem_(problem), opt_(opt), nlp_(std::make_unique<AffineNlp>()) {

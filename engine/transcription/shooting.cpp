@@ -91,6 +91,11 @@ class ShootingTranscription::Impl final : public Nlp {
   // ---- transcription services -------------------------------------------------------------
   Trajectory unpack(const double* z) const;
   void setGuess(const Trajectory& g);
+  /// Overwrites the start values of the interior shooting-node states s with mask[s] by a
+  /// forward simulation of the start controls, interval by interval, each interval from its own
+  /// (already seeded) start node; values are clamped to the bounds. Stops at the first interval
+  /// whose integration fails (the remaining nodes keep their values).
+  void seedFromSimulation(std::vector<double>& z, const std::vector<bool>& mask) const;
   std::string layoutSummary() const;
   double maxViolation(const double* z);
   std::vector<std::pair<std::string, double>> costTerms(const double* z);
@@ -192,7 +197,11 @@ class ShootingTranscription::Impl final : public Nlp {
   void endpointSite(bool values, std::vector<double>& e, DerivList& de) const;
 
   void evaluate(const double* z);
+  /// Integrates all intervals and fills the cache; sets cache_.ok. CVODES failures propagate.
   void compute();
+  /// Marks the cached point as failed: NaN objective, constraints and derivatives.
+  void markFailed(const std::string& why);
+  void clearAccumulator();
   void add(int col, double v) {
     if (!mark_[col]) {
       mark_[col] = 1;
@@ -215,13 +224,15 @@ class ShootingTranscription::Impl final : public Nlp {
   // per interval
   std::vector<std::vector<ThetaCol>> theta_;
   std::vector<std::vector<double>> out_tau_;
-  std::vector<CheckPoint> checks_;
+  std::vector<CheckPoint> checks_;  // path-constraint sites, then one per point constraint
+  int num_path_sites_ = 0;
   // constraints
   std::vector<int> final_states_;
   std::vector<Row> rows_;
   SparsityPattern jac_structure_;
-  std::vector<std::unique_ptr<FnUse>> path_fns_, endpoint_fns_;
+  std::vector<std::unique_ptr<FnUse>> path_fns_, point_fns_, endpoint_fns_;
   std::vector<CostRec> costs_;
+  std::vector<PointFunctionPtr> integrands_;  // integral-cost integrands, one quadrature each
   // evaluation state
   Cache cache_;
   PiecewiseLinearControl ctrl_;
@@ -312,21 +323,47 @@ ShootingTranscription::Impl::Impl(const Problem& problem, const ShootingOptions&
     if (tf_var_ >= 0) th.push_back({tf_var_, vars_[tf_var_].scale});  // dT/dtf = 1
   }
 
-  // ---- path-constraint check points ---------------------------------------------------------
+  // ---- sites: path-constraint check points, then point-constraint instants ---------------
   out_tau_.assign(K_, {});
+  std::vector<double> site_tau;
   if (!prob_.path_constraints.empty()) {
     const int P = opt_.path_points_per_interval;
     for (int k = 0; k < K_; ++k)
-      for (int i = 0; i < P; ++i) {
-        const double tau = shoot_tau_[k] + (shoot_tau_[k + 1] - shoot_tau_[k]) * i / P;
-        if (i == 0) {
-          checks_.push_back({tau, {k, kNodeVariable}});
-        } else {
-          checks_.push_back({tau, {k, static_cast<int>(out_tau_[k].size())}});
-          out_tau_[k].push_back(tau);
-        }
-      }
-    checks_.push_back({1.0, {K_ - 1, kIntervalEnd}});
+      for (int i = 0; i < P; ++i)
+        site_tau.push_back(shoot_tau_[k] + (shoot_tau_[k + 1] - shoot_tau_[k]) * i / P);
+    site_tau.push_back(1.0);
+  }
+  num_path_sites_ = static_cast<int>(site_tau.size());
+  for (const auto& pc : prob_.point_constraints) site_tau.push_back(pc.tau);  // any tau
+  // a site on a shooting node reads that node's state variable, tau = 1 the end of the last
+  // interval, anything else an interpolated output of the interval that contains it
+  auto intervalOf = [&](double tau) {
+    int k = 0;
+    for (int i = 0; i < K_; ++i)
+      if (shoot_tau_[i] <= tau + kTauEps) k = i;
+    return k;
+  };
+  for (double tau : site_tau) {
+    const int k = intervalOf(tau);
+    if (tau < 1.0 - kTauEps && std::abs(tau - shoot_tau_[k]) > kTauEps) out_tau_[k].push_back(tau);
+  }
+  for (auto& o : out_tau_) {
+    std::sort(o.begin(), o.end());
+    o.erase(std::unique(o.begin(), o.end(),
+                        [](double a, double b) { return std::abs(a - b) <= kTauEps; }),
+            o.end());
+  }
+  for (double tau : site_tau) {
+    const int k = intervalOf(tau);
+    if (tau >= 1.0 - kTauEps) {
+      checks_.push_back({1.0, {K_ - 1, kIntervalEnd}});
+    } else if (std::abs(tau - shoot_tau_[k]) <= kTauEps) {
+      checks_.push_back({shoot_tau_[k], {k, kNodeVariable}});
+    } else {
+      const auto& o = out_tau_[k];
+      const auto it = std::lower_bound(o.begin(), o.end(), tau - kTauEps);
+      checks_.push_back({tau, {k, static_cast<int>(it - o.begin())}});
+    }
   }
 
   // ---- integrator: one quadrature per integral cost --------------------------------------
@@ -350,6 +387,16 @@ ShootingTranscription::Impl::Impl(const Problem& problem, const ShootingOptions&
   co.rtol = opt_.rtol;
   co.atol = opt_.atol;
   integ_ = std::make_unique<CvodesIntegrator>(dyn, integrands, nx_, nu_, np_, co);
+  integrands_ = integrands;
+
+  // ---- evaluation state ------------------------------------------------------------------
+  ctrl_.tau = node_tau_;
+  ctrl_.values.setZero(M_, nu_);
+  res_.resize(K_);
+  X_.assign(K_, Eigen::VectorXd::Zero(nx_));
+  P_.setZero(np_);
+  acc_.assign(numVariables(), 0.0);
+  mark_.assign(numVariables(), 0);
 
   // ---- constraint rows and Jacobian structure ---------------------------------------------
   auto thetaCols = [&](int k, std::set<int>& cols) {
@@ -376,7 +423,7 @@ ShootingTranscription::Impl::Impl(const Problem& problem, const ShootingOptions&
     for (const auto& pc : prob_.path_constraints) {
       path_fns_.push_back(std::make_unique<FnUse>(pc.fn));
       const FnUse& use = *path_fns_.back();
-      for (size_t c = 0; c < checks_.size(); ++c) {
+      for (int c = 0; c < num_path_sites_; ++c) {
         pointSite(checks_[c], false, w, dw);
         for (int r = 0; r < pc.fn->numOutputs(); ++r) {
           std::set<int> cols;
@@ -384,6 +431,18 @@ ShootingTranscription::Impl::Impl(const Problem& problem, const ShootingOptions&
           addRow("path/" + pc.name + "[" + std::to_string(r) + "]@" + std::to_string(c),
                  pc.lower[r], pc.upper[r], cols);
         }
+      }
+    }
+    for (size_t i = 0; i < prob_.point_constraints.size(); ++i) {
+      const auto& pc = prob_.point_constraints[i];
+      point_fns_.push_back(std::make_unique<FnUse>(pc.fn));
+      const FnUse& use = *point_fns_.back();
+      pointSite(checks_[num_path_sites_ + i], false, w, dw);
+      for (int r = 0; r < pc.fn->numOutputs(); ++r) {
+        std::set<int> cols;
+        use.rowDerivatives(r, dw, [&](int col, double) { cols.insert(col); });
+        addRow("point/" + pc.name + "[" + std::to_string(r) + "]", pc.lower[r], pc.upper[r],
+               cols);
       }
     }
     endpointSite(false, w, dw);
@@ -405,14 +464,14 @@ ShootingTranscription::Impl::Impl(const Problem& problem, const ShootingOptions&
     off += static_cast<int>(rows_[i].cols.size());
   }
 
-  // ---- evaluation state ------------------------------------------------------------------
-  ctrl_.tau = node_tau_;
-  ctrl_.values.setZero(M_, nu_);
-  res_.resize(K_);
-  X_.assign(K_, Eigen::VectorXd::Zero(nx_));
-  P_.setZero(np_);
-  acc_.assign(numVariables(), 0.0);
-  mark_.assign(numVariables(), 0);
+  // ---- start point: interior shooting nodes from a simulation of the start controls -----
+  if (K_ > 1) {
+    std::vector<double> z(numVariables());
+    startPoint(z.data());
+    seedFromSimulation(z, std::vector<bool>(nx_, true));
+    for (int j = 0; j < numVariables(); ++j) vars_[j].start = z[j];
+  }
+
 }
 
 // ============================================================================================
@@ -460,7 +519,7 @@ void ShootingTranscription::Impl::pointSite(const CheckPoint& c, bool values,
   for (int s = 0; s < nx_; ++s) stateInput(c.src, s, values, w[pl.x(s)], dw[pl.x(s)]);
   for (int j = 0; j < nu_; ++j) controlInput(c.tau, j, values, w[pl.u(j)], dw[pl.u(j)]);
   for (int l = 0; l < np_; ++l) {
-    w[pl.p(l)] = P_(l);
+    w[pl.p(l)] = values ? P_(l) : 0.0;
     dw[pl.p(l)].emplace_back(pv_[l], vars_[pv_[l]].scale);
   }
 }
@@ -482,7 +541,7 @@ void ShootingTranscription::Impl::endpointSite(bool values, std::vector<double>&
     controlInput(1.0, j, values, e[el.uf(j)], de[el.uf(j)]);
   }
   for (int l = 0; l < np_; ++l) {
-    e[el.p(l)] = P_(l);
+    e[el.p(l)] = values ? P_(l) : 0.0;
     de[el.p(l)].emplace_back(pv_[l], vars_[pv_[l]].scale);
   }
 }
@@ -515,26 +574,35 @@ void ShootingTranscription::Impl::evaluate(const double* z) {
   cache_.terms.assign(costs_.size(), 0.0);
   ++evaluations_;
   try {
-    compute();
     cache_.ok = true;
+    compute();
   } catch (const CvodesError& e) {
-    cache_.ok = false;
-    ++failed_;
-    last_failure_ = e.what();
-    for (int c : touched_) {
-      acc_[c] = 0.0;
-      mark_[c] = 0;
-    }
-    touched_.clear();
-    cache_.f = kNaN;
-    std::fill(cache_.grad.begin(), cache_.grad.end(), kNaN);
-    std::fill(cache_.g.begin(), cache_.g.end(), kNaN);
-    std::fill(cache_.jac.begin(), cache_.jac.end(), kNaN);
-    std::fill(cache_.terms.begin(), cache_.terms.end(), kNaN);
-  } catch (...) {
+    markFailed(e.what());
+  } catch (...) {  // model or internal errors are not solver-recoverable: rethrow, cache nothing
+    clearAccumulator();
     cache_.valid = false;
     throw;
   }
+}
+
+void ShootingTranscription::Impl::clearAccumulator() {
+  for (int c : touched_) {
+    acc_[c] = 0.0;
+    mark_[c] = 0;
+  }
+  touched_.clear();
+}
+
+void ShootingTranscription::Impl::markFailed(const std::string& why) {
+  cache_.ok = false;
+  ++failed_;
+  last_failure_ = why;
+  clearAccumulator();
+  cache_.f = kNaN;
+  std::fill(cache_.grad.begin(), cache_.grad.end(), kNaN);
+  std::fill(cache_.g.begin(), cache_.g.end(), kNaN);
+  std::fill(cache_.jac.begin(), cache_.jac.end(), kNaN);
+  std::fill(cache_.terms.begin(), cache_.terms.end(), kNaN);
 }
 
 void ShootingTranscription::Impl::compute() {
@@ -546,8 +614,10 @@ void ShootingTranscription::Impl::compute() {
   for (int m = 0; m < M_; ++m)
     for (int j = 0; j < nu_; ++j) ctrl_.values(m, j) = physical(z, uv_[m][j]);
   for (int l = 0; l < np_; ++l) P_(l) = physical(z, pv_[l]);
-  if (!(T > 0.0))
-    throw CvodesError(-22 /* CV_ILL_INPUT */, "shooting", "non-positive duration");
+  if (!(T > 0.0)) {  // only reachable outside the variable bounds (tf >= lower bound > t0)
+    markFailed("shooting: non-positive duration tf - t0 = " + std::to_string(T) + " s");
+    return;
+  }
 
   // ---- integrate every interval with sensitivities ---------------------------------------
   for (int k = 0; k < K_; ++k) {
@@ -592,19 +662,21 @@ void ShootingTranscription::Impl::compute() {
   }
   std::vector<double> w;
   DerivList dw;
-  if (!path_fns_.empty()) {
+  if (!checks_.empty()) {
     std::vector<std::vector<double>> ws(checks_.size());
     std::vector<DerivList> dws(checks_.size());
     for (size_t c = 0; c < checks_.size(); ++c) pointSite(checks_[c], true, ws[c], dws[c]);
-    for (auto& use : path_fns_)
-      for (size_t c = 0; c < checks_.size(); ++c) {
-        use->evaluate(ws[c]);
-        for (int r = 0; r < use->fn->numOutputs(); ++r) {
-          g[row] = use->y[r];
-          use->rowDerivatives(r, dws[c], [&](int col, double v) { add(col, v); });
-          flushRow(row++);
-        }
+    auto rowsOf = [&](FnUse& use, int c) {
+      use.evaluate(ws[c]);
+      for (int r = 0; r < use.fn->numOutputs(); ++r) {
+        g[row] = use.y[r];
+        use.rowDerivatives(r, dws[c], [&](int col, double v) { add(col, v); });
+        flushRow(row++);
       }
+    };
+    for (auto& use : path_fns_)
+      for (int c = 0; c < num_path_sites_; ++c) rowsOf(*use, c);
+    for (size_t i = 0; i < point_fns_.size(); ++i) rowsOf(*point_fns_[i], num_path_sites_ + i);
   }
   endpointSite(true, w, dw);
   for (auto& use : endpoint_fns_) {
@@ -697,7 +769,10 @@ Trajectory ShootingTranscription::Impl::unpack(const double* z) const {
   CvodesOptions co;
   co.rtol = opt_.rtol;
   co.atol = opt_.atol;
-  CvodesIntegrator integ(prob_.plant->dynamics(), {}, nx_, nu_, np_, co);
+  // Same integrands, sensitivities and tolerances as the NLP evaluation: the step sequence is
+  // then identical (outputs are interpolated and never change the steps), so the states at the
+  // shooting nodes and the final time are bit-identical to those the optimiser saw.
+  CvodesIntegrator integ(prob_.plant->dynamics(), integrands_, nx_, nu_, np_, co);
   int i = 0;
   for (int k = 0; k < K_; ++k) {
     IntegrationRequest rq;
@@ -708,6 +783,8 @@ Trajectory ShootingTranscription::Impl::unpack(const double* z) const {
     rq.x_a.resize(nx_);
     for (int s = 0; s < nx_; ++s) rq.x_a(s) = physical(z, xv_[k][s]);
     rq.p = p;
+    rq.sensitivities = true;
+    rq.duration_sensitivity = tf_var_ >= 0;
     // the point at the interval start is the shooting-node state itself
     tr.states.row(i++) = rq.x_a.transpose();
     const int begin = i;
@@ -754,7 +831,47 @@ void ShootingTranscription::Impl::setGuess(const Trajectory& g) {
     const int c = indexOf(g.parameter_names, prob_.parameters[l].name);
     if (c >= 0 && c < g.parameters.size()) put(pv_[l], g.parameters(c));
   }
+  std::vector<bool> unnamed(nx_);
+  for (int s = 0; s < nx_; ++s) unnamed[s] = indexOf(g.state_names, prob_.states[s].name) < 0;
+  seedFromSimulation(z, unnamed);
   for (int j = 0; j < numVariables(); ++j) vars_[j].start = z[j];
+}
+
+void ShootingTranscription::Impl::seedFromSimulation(std::vector<double>& z,
+                                                     const std::vector<bool>& mask) const {
+  if (K_ < 2 || std::none_of(mask.begin(), mask.end(), [](bool b) { return b; })) return;
+  PiecewiseLinearControl ctrl;
+  ctrl.tau = node_tau_;
+  ctrl.values.resize(M_, nu_);
+  for (int m = 0; m < M_; ++m)
+    for (int j = 0; j < nu_; ++j) ctrl.values(m, j) = physical(z.data(), uv_[m][j]);
+  IntegrationRequest rq;
+  rq.t0 = t0_;
+  rq.duration = finalTime(z.data()) - t0_;
+  rq.p.resize(np_);
+  for (int l = 0; l < np_; ++l) rq.p(l) = physical(z.data(), pv_[l]);
+  if (!(rq.duration > 0.0)) return;
+  CvodesOptions co;
+  co.rtol = opt_.rtol;
+  co.atol = opt_.atol;
+  CvodesIntegrator integ(prob_.plant->dynamics(), {}, nx_, nu_, np_, co);
+  for (int k = 0; k + 1 < K_; ++k) {
+    rq.tau_a = shoot_tau_[k];
+    rq.tau_b = shoot_tau_[k + 1];
+    rq.x_a.resize(nx_);
+    for (int s = 0; s < nx_; ++s) rq.x_a(s) = physical(z.data(), xv_[k][s]);
+    IntegrationResult r;
+    try {
+      r = integ.integrate(rq, ctrl);
+    } catch (const CvodesError&) {
+      return;
+    }
+    for (int s = 0; s < nx_; ++s) {
+      if (!mask[s]) continue;
+      const int v = xv_[k + 1][s];
+      z[v] = std::clamp(scaledFromPhysical(v, r.x_b(s)), vars_[v].lo, vars_[v].hi);
+    }
+  }
 }
 
 std::string ShootingTranscription::Impl::layoutSummary() const {
@@ -766,8 +883,8 @@ std::string ShootingTranscription::Impl::layoutSummary() const {
      << " shooting nodes, controls " << nu_ << " x " << M_ << " nodes, parameters " << np_
      << (tf_var_ >= 0 ? ", final time 1" : "") << ")\n";
   os << "  constraints: " << numConstraints() << " (continuity " << nx_ * (K_ - 1)
-     << ", final state " << final_states_.size() << ", path "
-     << (checks_.empty() ? 0 : checks_.size()) << " points, endpoint)\n";
+     << ", final state " << final_states_.size() << ", path at " << num_path_sites_
+     << " points, " << prob_.point_constraints.size() << " point constraints, endpoint)\n";
   os << "  Jacobian non-zeros: " << jac_structure_.size() << "\n";
   os << "  Hessian: none (limited-memory only; exact needs second-order sensitivities)\n";
   return os.str();

@@ -18,19 +18,33 @@
 /// [t_f if free] [x_0 .. x_{K-1}] [control nodes U_0 .. U_{M-1}] [p]. x_0 carries the problem's
 /// initial bounds; x_k (k > 0) the whole-motion state bounds.
 ///
+/// **Start point.** As in collocation (explicit guesses, else bound midpoints), except that the
+/// interior shooting-node states x_1 .. x_{K-1} start from a forward simulation of the start
+/// controls from x_0 (clamped to the bounds; where the simulation fails the midpoints stay), so
+/// multiple shooting starts continuous. On the Goddard rocket with K = 4 this took Ipopt from
+/// 116 to 44 iterations (bench_shooting). `setGuess` re-seeds, by simulation of the guessed
+/// controls, the states the guess does not name.
+///
+/// **Infeasible guesses.** If the guessed controls drive the model out of its domain, the start
+/// point itself fails to evaluate: single shooting cannot start (Ipopt stops at iteration 0),
+/// multiple shooting usually still can (see the Goddard tests).
+///
 /// **Constraints**, in this order:
 ///  1. continuity defects \f$(x_{k+1} - \Phi_k)/s\f$, k = 0..K-2, s = the state's scale;
 ///  2. final-state bounds on \f$\Phi_{K-1}/s\f$ (the state's bounds intersected with its final
 ///     bounds; only for states where that interval has a finite end);
 ///  3. path constraints at `path_points_per_interval` equally spaced points of every interval
 ///     (its start included) and at the final time;
-///  4. endpoint constraints on e = [t0, tf, x0, xf, u0, uf, p], with xf = \f$\Phi_{K-1}(1)\f$.
+///  4. point constraints at their normalised time (any tau in [0, 1]: the state there is the
+///     shooting-node variable, or CVODES's interpolated output with its sensitivities);
+///  5. endpoint constraints on e = [t0, tf, x0, xf, u0, uf, p], with xf = \f$\Phi_{K-1}(1)\f$.
 /// Whole-motion state bounds are enforced only where states are NLP variables and at the final
 /// time; between shooting nodes add a path constraint if a bound matters there.
 ///
 /// **Objective** \f$\sum_k w_k N_k / D_k\f$ as in collocation: integral terms by CVODES
-/// quadratures \f$q' = T L(w)\f$ (with sensitivities), endpoint terms and displacements through
-/// e, D = t_f - t_0 for Normalisation::Duration; the gradient includes the quotient rule.
+/// quadratures \f$q' = T L(w)\f$ summed over the intervals (with sensitivities), endpoint
+/// terms and displacements through e, D = t_f - t_0 for Normalisation::Duration; the gradient
+/// includes the quotient rule.
 ///
 /// **Derivatives.** Exact first derivatives from the forward sensitivities (up to the
 /// integration tolerance); the Jacobian structure is fixed at construction (a dense block per
@@ -79,12 +93,17 @@ class ShootingTranscription final : public Transcription {
   ~ShootingTranscription() override;
 
   Nlp& nlp() override;
-  /// States (re-integrated without sensitivities), controls and parameters on a fine grid: 10
-  /// points per control-node interval plus the shooting nodes. States of an interval whose
-  /// integration fails are NaN.
+  /// States, controls and parameters on a fine grid: the shooting nodes plus 10 points per
+  /// control-node interval. States are re-integrated with exactly the NLP's settings
+  /// (quadratures and sensitivities included, at the cost of one NLP evaluation) so the step
+  /// sequence is the same: the states at the shooting nodes and at the final time are
+  /// bit-identical to those the optimiser saw; the other grid points come from CVODES's dense
+  /// output. States of an interval whose integration fails are NaN.
   Trajectory unpack(const double* z) const override;
   /// Maps a trajectory onto the control nodes and the shooting-node states (linear
-  /// interpolation in normalised time, clamped to bounds); missing names keep their defaults.
+  /// interpolation in normalised time, clamped to bounds); missing controls and parameters keep
+  /// their defaults, and shooting-node states the guess does not name are simulated from the
+  /// resulting start controls (see "Start point").
   void setGuess(const Trajectory& guess) override;
   std::string layoutSummary() const override;
   /// Largest violation of constraint rows and variable bounds at z (scaled units); +inf when

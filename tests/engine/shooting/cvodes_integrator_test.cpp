@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "engine/core/timer.hpp"
 #include "engine/integration/cvodes_integrator.hpp"
 #include "engine/ocp/functions.hpp"
 #include "tests/engine/shooting/shooting_problems.hpp"
@@ -212,6 +213,23 @@ TEST(CvodesIntegrator, TolerancesAreHonoured) {
   }
 }
 
+TEST(CvodesIntegrator, OutputsDoNotChangeTheSteps) {
+  IntegrationCase c = pendulumSetup();
+  const auto& P = *c.plant;
+  CvodesIntegrator integ(P.dynamics(), c.integrands, 2, 1, 2, {});
+  c.rq.sensitivities = true;
+  const auto with = integ.integrate(c.rq, c.u);
+  c.rq.output_tau.clear();
+  const auto without = integ.integrate(c.rq, c.u);
+  EXPECT_EQ(with.steps, without.steps);
+  EXPECT_TRUE(with.x_b == without.x_b);  // bit-identical
+  EXPECT_TRUE(with.S_x == without.S_x);
+  EXPECT_TRUE(with.q == without.q);
+  EXPECT_EQ(with.x_out.size(), 3u);
+  EXPECT_TRUE(with.x_out[2] == with.x_b);  // the last output is the end point
+  EXPECT_EQ(with.segments, 5);             // [0.1,0.2] [0.2,0.4] [0.4,0.6] [0.6,0.8] [0.8,0.85]
+}
+
 TEST(CvodesIntegrator, StepLimitRaisesFlagName) {
   auto plant = makeOscillator();
   PiecewiseLinearControl u;
@@ -253,11 +271,12 @@ TEST(CvodesIntegrator, FallingGoddardRocketFailsCleanly) {
   rq.p.resize(0);
   rq.sensitivities = true;
   CvodesIntegrator integ(plant->dynamics(), {}, 3, 1, 0, {});
+  Stopwatch clock;
   try {
     integ.integrate(rq, u);
     FAIL() << "expected CvodesError";
   } catch (const CvodesError& e) {
-    std::printf("falling rocket: %s\n", e.what());
+    std::printf("falling rocket (%.1f ms): %s\n", 1e3 * clock.seconds(), e.what());
     EXPECT_LT(e.flag(), 0);
     EXPECT_EQ(e.flagName().rfind("CV_", 0), 0u);
   }

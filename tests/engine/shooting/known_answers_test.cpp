@@ -62,7 +62,30 @@ TEST(ShootingKnownAnswers, DoubleIntegratorMinimumEffort) {
     // the control nodes lie on the analytic line
     for (int i = 0; i < s.traj.size(); i += 15)
       EXPECT_NEAR(s.traj.controls(i, 0), 6.0 - 12.0 * s.traj.time[i], 1e-3);
-    EXPECT_NEAR(s.traj.states(s.traj.size() - 1, 0), 1.0, 1e-7);
+    EXPECT_NEAR(s.traj.states(s.traj.size() - 1, 0), 1.0, 1e-9);
+  }
+}
+
+TEST(ShootingKnownAnswers, DoubleIntegratorPointConstraint) {
+  // x(0.5) = 0.5 and v(0.5) = 1.5 hold on the optimum x = 3t^2 - 2t^3: J* stays 12. tau = 0.5 is
+  // an interpolated output for K = 1 and K = 3 and a shooting-node variable for K = 4.
+  ProblemBuilder b(tasks::makeDoubleIntegrator());
+  const Problem base = doubleIntegrator();
+  b.setTime(base.time);
+  b.setBounds("x", {0.0, 0.0}, BoundsPart::Initial);
+  b.setBounds("v", {0.0, 0.0}, BoundsPart::Initial);
+  b.setBounds("x", {1.0, 1.0}, BoundsPart::Final);
+  b.setBounds("v", {0.0, 0.0}, BoundsPart::Final);
+  b.addCost(base.costs[0]);
+  const auto pl = base.pointLayout();
+  b.addPointConstraint({"middle", 0.5,
+                        makeLinearFunction(pl.size(), {{0.0, {{pl.x(0), 1.0}}}, {0.0, {{pl.x(1), 1.0}}}},
+                                           "x_v"),
+                        {0.5, 1.5}, {0.5, 1.5}});
+  for (int K : {1, 3, 4}) {
+    const Solved s = solve(b.build(), K);
+    EXPECT_NEAR(s.r.objective, 12.0, 12.0 * 1e-6) << "K=" << K;
+    EXPECT_LT(s.max_violation, 1e-6);
   }
 }
 
@@ -79,17 +102,61 @@ TEST(ShootingKnownAnswers, BrachistochroneFreeTime) {
 }
 
 TEST(ShootingKnownAnswers, GoddardRocket) {
-  // COPS 3.0 optimum h(tf) = 1.01283 (bang-singular-bang thrust). 16 linear thrust nodes cannot
-  // follow the switches, so shooting lands slightly below; see the tolerance below.
+  // COPS 3.0 optimum h(tf) = 1.01283 (bang-singular-bang thrust, 6 digits). Piecewise-linear
+  // thrust cannot follow the switches exactly. Measured (bench_shooting nodes), single shooting:
+  //   nodes   4: 1.0121264 (gap 6.9e-4)   8: 1.0127255 (1.0e-4)
+  //          16: 1.0128267 (3.2e-6)      32: 1.0128354 (above the rounded COPS value)
+  // so 16 nodes lose ~9e-6 against the 32-node value. Tolerance 2e-5 relative: 6x the measured
+  // gap to the reference and 2x the loss against 32 nodes (room for integrator and Ipopt
+  // tolerances), while 8 nodes (1.0e-4) or a broken endpoint/free-time chain would fail.
   const double h_cops = 1.01283;
   for (int K : {1, 4}) {
     const Solved s = solve(goddard(), K);
     const double h = -s.r.objective;
     std::printf("goddard K=%d: h(tf) = %.6f, tf = %.5f, relative gap to COPS %.2e\n", K, h, s.tf,
                 (h_cops - h) / h_cops);
-    EXPECT_NEAR(h, h_cops, 2e-3 * h_cops) << "K=" << K;
+    EXPECT_NEAR(h, h_cops, 2e-5 * h_cops) << "K=" << K;
+    EXPECT_NEAR(s.tf, 0.1987, 1e-3);
     EXPECT_LT(h, h_cops + 1e-5);  // a restricted control space cannot beat the optimum
     EXPECT_LT(s.max_violation, 1e-6);
     EXPECT_NEAR(s.traj.states(s.traj.size() - 1, 2), 0.6, 1e-6);
   }
+}
+
+TEST(ShootingKnownAnswers, MultipleShootingSurvivesWhereSingleShootingCannotStart) {
+  // Guess: thrust 2.5 for 0.4 (twice the fuel there is). The single-shooting simulation burns
+  // the rocket's mass towards zero and CVODES fails at the start point: Ipopt must stop cleanly.
+  // Multiple shooting (K = 4) seeds what it can simulate, keeps bound midpoints beyond, and
+  // converges; on the way one trial point fails to integrate and Ipopt cuts the step.
+  auto plant = tasks::makeGoddard();
+  ProblemBuilder b(plant);
+  b.setTime({0.0, {0.05, 1.0}, 0.4});
+  b.setBounds("h", {1.0, 1.0}, BoundsPart::Initial);
+  b.setBounds("v", {0.0, 0.0}, BoundsPart::Initial);
+  b.setBounds("m", {1.0, 1.0}, BoundsPart::Initial);
+  b.setBounds("m", {0.6, 0.6}, BoundsPart::Final);
+  b.setGuess("T", 2.5);
+  const auto el = plant->endpointLayout();
+  b.addCost({"height", -1.0, CostKind::Endpoint,
+             makeLinearFunction(el.size(), {{0.0, {{el.xf(0), 1.0}}}}, "h_f")});
+  const Problem p = b.build();
+  {
+    ShootingTranscription st(p, {});
+    NlpResult r;
+    ASSERT_NO_THROW(r = IpoptSolver(lbfgs()).solve(st.nlp()));
+    EXPECT_FALSE(r.converged());
+    EXPECT_GE(st.stats().failed_evaluations, 1);
+    std::printf("single shooting: %s after %d iterations (%s)\n", toString(r.status),
+                r.iterations, st.lastFailure().c_str());
+  }
+  ShootingOptions o;
+  o.intervals = 4;
+  ShootingTranscription st(p, o);
+  const auto r = IpoptSolver(lbfgs()).solve(st.nlp());
+  std::printf("multiple shooting K=4: %s, h(tf) %.7f, %d iterations, %ld of %ld evaluations "
+              "failed\n",
+              toString(r.status), -r.objective, r.iterations, st.stats().failed_evaluations,
+              st.stats().evaluations);
+  EXPECT_TRUE(r.converged()) << r.ipopt_message;
+  EXPECT_NEAR(-r.objective, 1.01283, 2e-5 * 1.01283);
 }

@@ -27,6 +27,13 @@ std::vector<double> perturbedStart(Nlp& nlp, double amp, unsigned seed) {
   return z;
 }
 
+/// Central-difference step (scaled units). The worst entries are d(.)/dh of the Goddard rocket,
+/// whose drag exp(-500 (h - 1)) makes the O(step^2) truncation error of the oracle itself
+/// 3.4e-6, 8.6e-7, 2.2e-7, 5.6e-8 at steps 2e-5, 1e-5, 5e-6, 2.5e-6 (quartering exactly), so the
+/// residual is the oracle's, not the sensitivities'; integration noise (rtol 1e-12 / step)
+/// stays below 1e-6 at this step.
+constexpr double kStep = 2.5e-6;
+
 struct Case {
   const char* name;
   Problem problem;
@@ -34,7 +41,7 @@ struct Case {
 };
 
 std::vector<Case> cases() {
-  return {{"double_integrator", doubleIntegrator(), 0.3},
+  return {{"double_integrator", doubleIntegrator(), 0.1},
           {"brachistochrone", brachistochrone(), 0.1},
           {"goddard", goddard(), 0.03},
           {"pendulum_everything", pendulumEverything(), 0.1}};
@@ -43,7 +50,7 @@ std::vector<Case> cases() {
 }  // namespace
 
 TEST(ShootingNlp, DerivativesMatchFiniteDifferences) {
-  // Tight integration so that central differences (step 1e-5 in scaled units) resolve 1e-6.
+  // Tight integration (rtol 1e-12) so that central differences resolve 1e-6.
   for (const auto& c : cases())
     for (int K : {1, 3, 4}) {
       ShootingOptions o;
@@ -54,9 +61,9 @@ TEST(ShootingNlp, DerivativesMatchFiniteDifferences) {
       o.path_points_per_interval = 2;
       ShootingTranscription st(c.problem, o);
       const auto z = perturbedStart(st.nlp(), c.amp, 5);
-      const auto r = checkNlp(st.nlp(), z, 1e-5, 1e-6);
-      std::printf("%-20s K=%d: %d entries, max relative error %.2e, missing %d\n", c.name, K,
-                  r.checked, r.max_error, r.missing);
+      const auto r = checkNlp(st.nlp(), z, kStep, 1e-6);
+      std::printf("%-20s K=%d: %d entries, max relative error %.2e, missing %d (worst %s)\n",
+                  c.name, K, r.checked, r.max_error, r.missing, r.worst.c_str());
       EXPECT_TRUE(r.ok(1e-6)) << c.name << " K=" << K << ": " << r.max_error << " at " << r.worst
                               << ", missing " << r.missing;
       EXPECT_TRUE(st.lastFailure().empty()) << st.lastFailure();
@@ -72,8 +79,9 @@ TEST(ShootingNlp, SixteenNodesFreeTimeDerivatives) {
     o.atol = 1e-14;
     ShootingTranscription st(goddard(), o);
     const auto z = perturbedStart(st.nlp(), 0.03, 9);
-    const auto r = checkNlp(st.nlp(), z, 1e-5, 1e-6);
-    std::printf("goddard 16 nodes K=%d: max relative error %.2e\n", K, r.max_error);
+    const auto r = checkNlp(st.nlp(), z, kStep, 1e-6);
+    std::printf("goddard 16 nodes K=%d: max relative error %.2e (worst %s)\n", K, r.max_error,
+                r.worst.c_str());
     EXPECT_TRUE(r.ok(1e-6)) << r.max_error << " at " << r.worst << ", missing " << r.missing;
   }
 }
@@ -136,6 +144,30 @@ TEST(ShootingNlp, FailedIntegrationGivesNaNNotException) {
   EXPECT_EQ(st.stats().failed_evaluations, 1);
 }
 
+TEST(ShootingNlp, MultipleShootingStartsContinuous) {
+  // interior shooting-node states start from a simulation of the start controls
+  ShootingOptions o;
+  o.intervals = 4;
+  ShootingTranscription st(goddard(), o);
+  Nlp& nlp = st.nlp();
+  std::vector<double> z(nlp.numVariables()), g(nlp.numConstraints());
+  nlp.startPoint(z.data());
+  nlp.constraints(z.data(), g.data());
+  for (int i = 0; i < 9; ++i) EXPECT_LT(std::abs(g[i]), 1e-6) << nlp.constraintName(i);
+  // a guess naming only the controls re-seeds the states by simulating those controls
+  Trajectory guess;
+  guess.time = {0.0, 0.18};
+  guess.control_names = {"T"};
+  guess.controls.resize(2, 1);
+  guess.controls << 1.3, 0.9;
+  st.setGuess(guess);
+  nlp.startPoint(z.data());
+  nlp.constraints(z.data(), g.data());
+  EXPECT_NEAR(st.finalTime(z.data()), 0.18, 1e-15);
+  EXPECT_NEAR(z[nlp.numVariables() - 1], (0.9 - 1.75) / 3.5, 1e-15);  // last thrust node
+  for (int i = 0; i < 9; ++i) EXPECT_LT(std::abs(g[i]), 1e-6) << nlp.constraintName(i);
+}
+
 TEST(ShootingNlp, UnpackAndGuessRoundTrip) {
   ShootingOptions o;
   o.intervals = 3;
@@ -149,6 +181,13 @@ TEST(ShootingNlp, UnpackAndGuessRoundTrip) {
   for (int i = 1; i < tr.size(); ++i) EXPECT_GT(tr.time[i], tr.time[i - 1]);
   EXPECT_TRUE(tr.states.allFinite());
   EXPECT_DOUBLE_EQ(tr.controls(0, 0), 1.0);
+  // the re-integrated final state is bit-identical to the NLP's (final-state rows are Phi / s)
+  std::vector<double> g(nlp.numConstraints());
+  nlp.constraints(z.data(), g.data());
+  const int fin = nlp.numConstraints() - 3;
+  EXPECT_EQ(nlp.constraintName(fin + 2), "final/m");
+  EXPECT_EQ(tr.states(tr.size() - 1, 2), g[fin + 2] * 0.5);  // m scale: bounds [0.5, 1]
+  EXPECT_EQ(tr.states(tr.size() - 1, 0), g[fin] * 1.0);      // h scale: bounds [1, 2]
   // Multiple shooting seeded with a single-shooting simulation of the same controls starts
   // (almost) continuous: its defects are only integration differences.
   ShootingTranscription single(goddard(), {});

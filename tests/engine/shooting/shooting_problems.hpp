@@ -110,8 +110,8 @@ inline Problem goddard() {
 }
 
 /// A pendulum problem that touches every code path: free final time, free parameters, a path
-/// constraint (on om and on u + th), an endpoint constraint, an integral cost normalised by
-/// duration and an endpoint cost normalised by a displacement.
+/// constraint (on om and on u + th), point constraints, an endpoint constraint, an integral cost
+/// normalised by duration and an endpoint cost normalised by a displacement.
 inline Problem pendulumEverything() {
   auto plant = makePendulum();
   ProblemBuilder b(plant);
@@ -133,6 +133,15 @@ inline Problem pendulumEverything() {
                                                       {{0.0, {{el.xf(1), 1.0}, {el.uf(0), 0.1}}}},
                                                       "om_f"),
                            {-5.0}, {5.0}});
+  // point constraints inside an interval (tau 0.37), on the K = 3 node (1/3) and on the K = 4
+  // node / K = 1 output (0.5)
+  for (double tau : {0.37, 1.0 / 3.0, 0.5})
+    b.addPointConstraint({"event", tau,
+                          makeLinearFunction(pl.size(),
+                                             {{0.0, {{pl.x(0), 1.0}, {pl.x(1), 0.2}, {pl.u(0), 0.1},
+                                                     {pl.t(), 0.3}, {pl.p(1), 0.4}}}},
+                                             "event"),
+                          {-20.0}, {20.0}});
   CostTerm effort{"effort", 0.7, CostKind::Integral,
                   makePowerSum(pl.size(), {{pl.u(0), 1.0, 0.0}, {pl.x(1), 0.3, 0.1}, {pl.t(), 0.2, 0.5}},
                                2.0, 0.0, "u^2 + om^2 + t^2"),
