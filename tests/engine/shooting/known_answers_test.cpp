@@ -160,3 +160,20 @@ TEST(ShootingKnownAnswers, MultipleShootingSurvivesWhereSingleShootingCannotStar
   EXPECT_TRUE(r.converged()) << r.ipopt_message;
   EXPECT_NEAR(-r.objective, 1.01283, 2e-5 * 1.01283);
 }
+
+#include "tests/support/example_problems.hpp"
+
+TEST(ShootingKnownAnswers, BrysonDenhamPathConstraint) {
+  // J* = 4 (Bryson & Ho 1975, sec. 3.11, l = 1/9). The optimal u is piecewise linear with kinks
+  // at t = 3l = 1/3 and 2/3, which are nodes of 16 equally spaced control nodes (j/15), so the
+  // node parameterisation is exact; the path constraint x <= 1/9 is checked at 4 points per
+  // shooting interval.
+  ShootingOptions o;
+  o.intervals = 15;
+  o.path_points_per_interval = 4;
+  ShootingTranscription st(known::brysonDenham(), o);
+  const auto r = IpoptSolver(lbfgs()).solve(st.nlp());
+  EXPECT_TRUE(r.converged()) << r.ipopt_message;
+  EXPECT_NEAR(r.objective, 4.0, 4.0 * 1e-4);
+  EXPECT_LT(st.maxViolation(r.z.data()), 1e-6);
+}
