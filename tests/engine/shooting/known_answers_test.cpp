@@ -161,7 +161,6 @@ TEST(ShootingKnownAnswers, MultipleShootingSurvivesWhereSingleShootingCannotStar
   EXPECT_NEAR(-r.objective, 1.01283, 2e-5 * 1.01283);
 }
 
-#include "tests/support/example_problems.hpp"
 
 TEST(ShootingKnownAnswers, BrysonDenhamPathConstraint) {
   // J* = 4 (Bryson & Ho 1975, sec. 3.11, l = 1/9). The optimal u is piecewise linear with kinks

@@ -1,4 +1,5 @@
 #pragma once
+#include "tests/support/example_problems.hpp"
 /// \file shooting_problems.hpp
 /// Test plants and problems shared by the shooting tests and `bench_shooting`.
 #include <cmath>
@@ -61,52 +62,17 @@ inline PlantPtr makeOscillator() {
       "harmonic oscillator (test)");
 }
 
-/// Minimum effort rest-to-rest unit transfer of a double integrator in 1 s: J* = 12.
-inline Problem doubleIntegrator() {
-  auto plant = tasks::makeDoubleIntegrator();
-  ProblemBuilder b(plant);
-  b.setTime({0.0, {1.0, 1.0}});
-  b.setBounds("x", {0.0, 0.0}, BoundsPart::Initial);
-  b.setBounds("v", {0.0, 0.0}, BoundsPart::Initial);
-  b.setBounds("x", {1.0, 1.0}, BoundsPart::Final);
-  b.setBounds("v", {0.0, 0.0}, BoundsPart::Final);
-  const auto pl = plant->pointLayout();
-  b.addCost({"effort", 1.0, CostKind::Integral,
-             makePowerSum(pl.size(), {{pl.u(0), 1.0, 0.0}}, 2.0, 0.0, "u^2")});
-  return b.build();
-}
+// The known-answer problems are shared with the collocation tests (tests/support).
+using known::brachistochrone;
+using known::doubleIntegrator;
 
-/// Brachistochrone to x_f = 1 with y_f free and a free final time: T* = sqrt(pi / g).
-inline Problem brachistochrone() {
-  auto plant = tasks::makeBrachistochrone();
-  ProblemBuilder b(plant);
-  b.setTime({0.0, {0.1, 2.0}, 0.5});
-  b.setBounds("*", {0.0, 0.0}, BoundsPart::Initial);
-  b.setBounds("theta", {-0.5 * M_PI, M_PI}, BoundsPart::Initial);
-  b.setBounds("x", {1.0, 1.0}, BoundsPart::Final);
-  const auto el = plant->endpointLayout();
-  b.addCost({"time", 1.0, CostKind::Endpoint,
-             makeLinearFunction(el.size(), {{0.0, {{el.tf(), 1.0}}}}, "tf")});
-  return b.build();
-}
-
-/// Goddard rocket, COPS 3.0: h(0) = 1, v(0) = 0, m(0) = 1, m(tf) = 0.6, maximise h(tf)
-/// (endpoint cost of weight -1), free tf in [0.05, 1] s (dimensionless). COPS optimum
-/// h(tf) = 1.01283. Guess: constant thrust 1 for 0.2, which burns exactly the 0.4 of fuel
-/// (m' = -T/c, c = 0.5) while keeping T/m > 1 so the rocket climbs from the start.
+/// Goddard rocket, COPS 3.0 (see known::goddard), with the guess: constant thrust 1 for 0.2,
+/// which burns exactly the 0.4 of fuel (m' = -T/c, c = 0.5) while keeping T/m > 1 so the rocket
+/// climbs from the start.
 inline Problem goddard() {
-  auto plant = tasks::makeGoddard();
-  ProblemBuilder b(plant);
-  b.setTime({0.0, {0.05, 1.0}, 0.2});
-  b.setBounds("h", {1.0, 1.0}, BoundsPart::Initial);
-  b.setBounds("v", {0.0, 0.0}, BoundsPart::Initial);
-  b.setBounds("m", {1.0, 1.0}, BoundsPart::Initial);
-  b.setBounds("m", {0.6, 0.6}, BoundsPart::Final);
-  b.setGuess("T", 1.0);
-  const auto el = plant->endpointLayout();
-  b.addCost({"height", -1.0, CostKind::Endpoint,
-             makeLinearFunction(el.size(), {{0.0, {{el.xf(0), 1.0}}}}, "h_f")});
-  return b.build();
+  Problem p = known::goddard();
+  p.controls[0].guess = 1.0;
+  return p;
 }
 
 /// A pendulum problem that touches every code path: free final time, free parameters, a path
