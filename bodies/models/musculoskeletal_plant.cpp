@@ -1,0 +1,884 @@
+#include "bodies/models/musculoskeletal_plant.hpp"
+
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "bodies/metabolics/bhargava2004_metabolics.hpp"
+#include "bodies/metabolics/umberger2003_metabolics.hpp"
+#include "bodies/skeleton/skeleton_algorithms.hpp"
+#include "bodies/skeleton/skeleton_derivatives.hpp"
+#include "engine/core/names.hpp"
+
+namespace dynopt::bodies {
+
+namespace {
+VariableInfo var(std::string name, std::string unit, double lo, double hi, double scale) {
+  VariableInfo v;
+  v.name = std::move(name);
+  v.unit = std::move(unit);
+  v.bounds = {lo, hi};
+  v.scale = scale;
+  return v;
+}
+
+/// Seeds chunk c of the listed input indices into a Dual copy of w.
+void seedChunk(const double* w, int n, const std::vector<int>& idx, int c, Dual* wd) {
+  for (int i = 0; i < n; ++i) {
+    wd[i].value() = w[i];
+    wd[i].derivatives().setZero();
+  }
+  for (int k = 0; k < kChunk && c + k < static_cast<int>(idx.size()); ++k)
+    wd[idx[c + k]].derivatives()(k) = 1.0;
+}
+inline double der(const Dual& d, int k) { return d.derivatives().size() ? d.derivatives()(k) : 0.0; }
+}  // namespace
+
+// ------------------------------------------------------------------------------------------
+// Core: model data and the templated pieces of the dynamics
+// ------------------------------------------------------------------------------------------
+struct MusculoskeletalPlant::Core {
+  SkeletonModel skel;
+  int nq = 0, nm = 0, nc = 0, nr = 0;
+  bool implicit = false;
+  std::vector<std::string> coord_names, muscle_names;
+  std::vector<HillMuscle> muscles;
+  std::vector<MusclePathPtr> paths;
+  std::vector<GroundContact> contacts;
+  std::vector<int> contact_body;
+  std::vector<Eigen::Vector3d> contact_loc;
+  std::vector<std::string> groups;  // contact groups (right, left, or body names)
+  std::vector<int> contact_group;
+  std::vector<int> reserve_coord;
+  double reserve_scale = 1.0;
+  std::vector<std::string> marker_names;
+  std::vector<int> marker_body;
+  std::vector<Eigen::Vector3d> marker_loc;
+  struct Limit {
+    int coord;
+    CoordinateLimitSpec s;
+  };
+  std::vector<Limit> limits;
+  std::vector<MetabolicMuscleParameters> met;
+  bool umberger = false;
+  Bhargava2004Metabolics bhargava;
+  Umberger2003Metabolics umberger_model;
+  double basal = 0.0;  // W
+
+  int nx() const { return 2 * nq + 2 * nm; }
+  int nu() const { return nm + nr + (implicit ? nq : 0); }
+  int nw() const { return 1 + nx() + nu(); }
+  int iq(int i) const { return 1 + i; }
+  int iv(int i) const { return 1 + nq + i; }
+  int ia(int m) const { return 1 + 2 * nq + m; }
+  int ift(int m) const { return 1 + 2 * nq + nm + m; }
+  int ie(int m) const { return 1 + nx() + m; }
+  int ir(int k) const { return 1 + nx() + nm + k; }
+  int iqdd(int i) const { return 1 + nx() + nm + nr + i; }
+
+  /// Passive joint moments (N m) added to tau.
+  template <class T>
+  void addPassive(const T* w, T* tau) const {
+    using std::exp;
+    for (const auto& l : limits) {
+      const T& q = w[iq(l.coord)];
+      const T& v = w[iv(l.coord)];
+      T t = -l.s.stiffness * (q - l.s.rest) - l.s.damping * v;
+      if (l.s.limit_stiffness > 0.0)
+        t += l.s.limit_stiffness * (exp((l.s.limit_lower - q) / l.s.limit_scale) -
+                                    exp((q - l.s.limit_upper) / l.s.limit_scale));
+      tau[l.coord] += t;
+    }
+  }
+
+  /// Muscle m: returns dF~T/dt and adds r F^T to tau_s (spanned coordinates, local order).
+  template <class T>
+  T muscleLocal(int m, const T& a, const T& ft, const T* qs, const T* vs, T* tau_s,
+                MuscleOutputs<T>* out = nullptr) const {
+    const auto& sp = paths[m]->spannedCoordinates();
+    const int k = static_cast<int>(sp.size());
+    T L;
+    T grad[16];
+    paths[m]->lengthAndGradient(qs, L, grad);
+    T Ldot = T(0.0);
+    for (int j = 0; j < k; ++j) Ldot += grad[j] * vs[j];
+    const double F0 = muscles[m].parameters().max_isometric_force;
+    for (int j = 0; j < k; ++j) tau_s[j] = -grad[j] * (F0 * ft);
+    if (out) {
+      *out = muscles[m].calcExplicit(a, ft, L, Ldot);
+      return out->norm_tendon_force_derivative;
+    }
+    return muscles[m].calcNormTendonForceDerivative(a, ft, L, Ldot);
+  }
+
+  /// Contact forces at the current kinematics (level 2), added to tau as J^T F; optionally
+  /// returns each contact's world force and point.
+  template <class T>
+  void addContacts(const SkeletonWorkspace<T>& ws, VectorX<T>& tau,
+                   std::vector<Vector3<T>>* forces = nullptr,
+                   std::vector<Vector3<T>>* points = nullptr) const {
+    for (int c = 0; c < nc; ++c) {
+      const Vector3<T> lp = contact_loc[c].cast<T>();
+      const Vector3<T> p = pointPosition(ws, contact_body[c], InPoint<T>(lp));
+      const Vector3<T> v = pointVelocity(ws, contact_body[c], InPoint<T>(lp));
+      const Vector3<T> F = contacts[c].calcForce(p, v);
+      generalizedForceFromPointForce(skel, ws, contact_body[c], InPoint<T>(p), InPoint<T>(F),
+                                     OutVector<T>(tau));
+      if (forces) (*forces)[c] = F;
+      if (points) (*points)[c] = contacts[c].calc(p, v).contact_point;
+    }
+  }
+
+  template <class T>
+  MetabolicRates<T> metabolicRates(int m, const T& e, const T& a,
+                                   const MuscleOutputs<T>& mo) const {
+    const MetabolicInputs<T> in = metabolicInputs(e, a, mo);
+    return umberger ? umberger_model.calcRates(met[m], in) : bhargava.calcRates(met[m], in);
+  }
+};
+
+// ------------------------------------------------------------------------------------------
+// Dynamics point function
+// ------------------------------------------------------------------------------------------
+namespace {
+
+using Core = MusculoskeletalPlant::Core;
+
+struct DynWs final : FunctionWorkspace {
+  explicit DynWs(const Core& c)
+      : sk(c.skel), skd(c.skel), fdd(c.skel), q(c.nq), v(c.nq), tau(c.nq), qdd(c.nq),
+        taud(c.nq), dtau_dq(c.nq, c.nq), dtau_dv(c.nq, c.nq), dtau_dft(c.nq, c.nm),
+        wd(c.nw()), qd_(c.nq), vd_(c.nq) {}
+  SkeletonWorkspace<double> sk;
+  SkeletonWorkspace<Dual> skd;
+  ForwardDynamicsDerivatives fdd;
+  Eigen::VectorXd q, v, tau, qdd;
+  VectorX<Dual> taud;
+  Eigen::MatrixXd dtau_dq, dtau_dv, dtau_dft;
+  std::vector<Dual> wd;
+  VectorX<Dual> qd_, vd_;
+  std::vector<double> ftdot;
+  Eigen::MatrixXd Mi;
+};
+
+/// tau (generalised forces except the skeleton's own) and muscle rates at w, in double.
+void computeForces(const Core& c, DynWs& ws, const double* w, double* ftdot) {
+  for (int i = 0; i < c.nq; ++i) {
+    ws.q[i] = w[c.iq(i)];
+    ws.v[i] = w[c.iv(i)];
+  }
+  ws.tau.setZero();
+  for (int k = 0; k < c.nr; ++k) ws.tau[c.reserve_coord[k]] += c.reserve_scale * w[c.ir(k)];
+  c.addPassive(w, ws.tau.data());
+  double qs[16], vs[16], ts[16];
+  for (int m = 0; m < c.nm; ++m) {
+    const auto& sp = c.paths[m]->spannedCoordinates();
+    for (size_t j = 0; j < sp.size(); ++j) {
+      qs[j] = ws.q[sp[j]];
+      vs[j] = ws.v[sp[j]];
+    }
+    ftdot[m] = c.muscleLocal(m, w[c.ia(m)], w[c.ift(m)], qs, vs, ts);
+    for (size_t j = 0; j < sp.size(); ++j) ws.tau[sp[j]] += ts[j];
+  }
+  if (c.nc > 0) {
+    forwardKinematics(c.skel, ws.sk, InVector<double>(ws.q), InVector<double>(ws.v));
+    c.addContacts(ws.sk, ws.tau);
+  }
+}
+
+
+/// d tau / d(q, v, ft) of the passive moments and the muscles (into ws.dtau_*, zeroed first),
+/// and each muscle's row d(dF~T/dt)/d(a, ft, q_s, v_s) into muscle_jac_.
+void muscleAndPassiveJacobians(const Core& c, DynWs& ws, const double* w,
+                               std::vector<std::vector<double>>& muscle_jac_) {
+  const int nm = c.nm;
+    ws.dtau_dq.setZero();
+    ws.dtau_dv.setZero();
+    ws.dtau_dft.setZero();
+    // passive moments: analytic
+    for (const auto& l : c.limits) {
+      const double q = w[c.iq(l.coord)];
+      double dq = -l.s.stiffness;
+      if (l.s.limit_stiffness > 0.0)
+        dq += -l.s.limit_stiffness / l.s.limit_scale *
+              (std::exp((l.s.limit_lower - q) / l.s.limit_scale) +
+               std::exp((q - l.s.limit_upper) / l.s.limit_scale));
+      ws.dtau_dq(l.coord, l.coord) += dq;
+      ws.dtau_dv(l.coord, l.coord) += -l.s.damping;
+    }
+    // muscles: AD over (a, ft, q_s, v_s) per muscle; rows of dF~T/dt written later
+    muscle_jac_.assign(nm, {});
+    for (int m = 0; m < nm; ++m) {
+      const auto& sp = c.paths[m]->spannedCoordinates();
+      const int k = static_cast<int>(sp.size());
+      const int n = 2 + 2 * k;
+      std::vector<double>& row = muscle_jac_[m];  // d ftdot / d (a, ft, q_s, v_s)
+      row.assign(n, 0.0);
+      Dual in[2 + 32], ts[16];
+      for (int cst = 0; cst < n; cst += kChunk) {
+        const double vals[2] = {w[c.ia(m)], w[c.ift(m)]};
+        for (int i = 0; i < n; ++i) {
+          const double val = i < 2 ? vals[i] : (i < 2 + k ? w[c.iq(sp[i - 2])] : w[c.iv(sp[i - 2 - k])]);
+          in[i] = Dual(val);
+          in[i].derivatives().setZero();
+          if (i >= cst && i < cst + kChunk) in[i].derivatives()(i - cst) = 1.0;
+        }
+        const Dual fd = c.muscleLocal(m, in[0], in[1], in + 2, in + 2 + k, ts);
+        for (int d = 0; d < kChunk && cst + d < n; ++d) {
+          const int i = cst + d;
+          row[i] = der(fd, d);
+          for (int j = 0; j < k; ++j) {
+            const double g = der(ts[j], d);
+            if (i == 1) ws.dtau_dft(sp[j], m) += g;
+            else if (i >= 2 && i < 2 + k) ws.dtau_dq(sp[j], sp[i - 2]) += g;
+            else if (i >= 2 + k) ws.dtau_dv(sp[j], sp[i - 2 - k]) += g;
+          }
+        }
+      }
+    }
+}
+
+class Dynamics final : public PointFunction {
+ public:
+  explicit Dynamics(std::shared_ptr<const Core> c)
+      : PointFunction("musculoskeletal_dynamics", c->nw(), c->nx()), c_(std::move(c)) {
+    const Core& c0 = *c_;
+    SparsityPattern p;
+    for (int i = 0; i < c0.nq; ++i) p.emplace_back(i, c0.implicit ? c0.iv(i) : c0.iv(i));
+    if (!c0.implicit) {
+      for (int i = 0; i < c0.nq; ++i) {
+        for (int j = 0; j < c0.nq; ++j) p.emplace_back(c0.nq + i, c0.iq(j));
+        for (int j = 0; j < c0.nq; ++j) p.emplace_back(c0.nq + i, c0.iv(j));
+        for (int m = 0; m < c0.nm; ++m) p.emplace_back(c0.nq + i, c0.ift(m));
+        for (int k = 0; k < c0.nr; ++k) p.emplace_back(c0.nq + i, c0.ir(k));
+      }
+    } else {
+      for (int i = 0; i < c0.nq; ++i) p.emplace_back(c0.nq + i, c0.iqdd(i));
+    }
+    for (int m = 0; m < c0.nm; ++m) {
+      p.emplace_back(2 * c0.nq + m, c0.ia(m));
+      p.emplace_back(2 * c0.nq + m, c0.ie(m));
+    }
+    for (int m = 0; m < c0.nm; ++m) {
+      const int row = 2 * c0.nq + c0.nm + m;
+      p.emplace_back(row, c0.ia(m));
+      p.emplace_back(row, c0.ift(m));
+      for (int j : c0.paths[m]->spannedCoordinates()) p.emplace_back(row, c0.iq(j));
+      for (int j : c0.paths[m]->spannedCoordinates()) p.emplace_back(row, c0.iv(j));
+    }
+    setJacobianSparsity(std::move(p));
+  }
+  std::unique_ptr<FunctionWorkspace> createWorkspace() const override {
+    return std::make_unique<DynWs>(*c_);
+  }
+
+ private:
+  void forces(DynWs& ws, const double* w, double* ftdot) const { computeForces(*c_, ws, w, ftdot); }
+
+  void doEval(FunctionWorkspace* b, const double* w, double* y) const override {
+    auto& ws = static_cast<DynWs&>(*b);
+    const Core& c = *c_;
+    forces(ws, w, y + 2 * c.nq + c.nm);
+    for (int i = 0; i < c.nq; ++i) y[i] = w[c.iv(i)];
+    if (!c.implicit) {
+      forwardDynamics(c.skel, ws.sk, InVector<double>(ws.q), InVector<double>(ws.v),
+                      InVector<double>(ws.tau), OutVector<double>(ws.qdd));
+      for (int i = 0; i < c.nq; ++i) y[c.nq + i] = ws.qdd[i];
+    } else {
+      for (int i = 0; i < c.nq; ++i) y[c.nq + i] = w[c.iqdd(i)];
+    }
+    for (int m = 0; m < c.nm; ++m)
+      y[2 * c.nq + m] = c.muscles[m].calcActivationRate(w[c.ie(m)], w[c.ia(m)]);
+  }
+
+  void doEvalJacobian(FunctionWorkspace* b, const double* w, double* y,
+                      double* jac) const override {
+    auto& ws = static_cast<DynWs&>(*b);
+    const Core& c = *c_;
+    const int nq = c.nq, nm = c.nm;
+    forces(ws, w, y + 2 * nq + nm);
+    for (int i = 0; i < nq; ++i) y[i] = w[c.iv(i)];
+    muscleAndPassiveJacobians(c, ws, w, muscle_jac_);
+    // contacts: chunked AD over (q, v)
+    if (c.nc > 0) {
+      for (int cst = 0; cst < 2 * nq; cst += kChunk) {
+        for (int i = 0; i < nq; ++i) {
+          ws.qd_[i] = Dual(ws.q[i]);
+          ws.qd_[i].derivatives().setZero();
+          ws.vd_[i] = Dual(ws.v[i]);
+          ws.vd_[i].derivatives().setZero();
+        }
+        for (int d = 0; d < kChunk && cst + d < 2 * nq; ++d) {
+          const int i = cst + d;
+          if (i < nq) ws.qd_[i].derivatives()(d) = 1.0;
+          else ws.vd_[i - nq].derivatives()(d) = 1.0;
+        }
+        forwardKinematics(c.skel, ws.skd, InVector<Dual>(ws.qd_), InVector<Dual>(ws.vd_));
+        for (int i = 0; i < nq; ++i) {
+          ws.taud[i] = Dual(0.0);
+          ws.taud[i].derivatives().setZero();
+        }
+        c.addContacts(ws.skd, ws.taud);
+        for (int d = 0; d < kChunk && cst + d < 2 * nq; ++d) {
+          const int i = cst + d;
+          for (int r = 0; r < nq; ++r) {
+            const double g = der(ws.taud[r], d);
+            if (i < nq) ws.dtau_dq(r, i) += g;
+            else ws.dtau_dv(r, i - nq) += g;
+          }
+        }
+      }
+    }
+    // skeleton
+    size_t s = 0;
+    for (int i = 0; i < nq; ++i) jac[s++] = 1.0;  // dq/dt = v
+    if (!c.implicit) {
+      ws.fdd.compute(ws.q, ws.v, ws.tau);
+      const Eigen::MatrixXd& Mi = ws.fdd.dqdd_dtau();
+      ws.Mi.noalias() = Mi * ws.dtau_dq;
+      const Eigen::MatrixXd Jq = ws.fdd.dqdd_dq() + ws.Mi;
+      ws.Mi.noalias() = Mi * ws.dtau_dv;
+      const Eigen::MatrixXd Jv = ws.fdd.dqdd_dqd() + ws.Mi;
+      const Eigen::MatrixXd Jft = Mi * ws.dtau_dft;
+      for (int i = 0; i < nq; ++i) {
+        y[nq + i] = ws.fdd.qdd()[i];
+        for (int j = 0; j < nq; ++j) jac[s++] = Jq(i, j);
+        for (int j = 0; j < nq; ++j) jac[s++] = Jv(i, j);
+        for (int m = 0; m < nm; ++m) jac[s++] = Jft(i, m);
+        for (int k = 0; k < c.nr; ++k) jac[s++] = Mi(i, c.reserve_coord[k]) * c.reserve_scale;
+      }
+    } else {
+      for (int i = 0; i < nq; ++i) {
+        y[nq + i] = w[c.iqdd(i)];
+        jac[s++] = 1.0;
+      }
+    }
+    // activation dynamics
+    for (int m = 0; m < nm; ++m) {
+      Dual e(w[c.ie(m)]), a(w[c.ia(m)]);
+      e.derivatives().setZero();
+      a.derivatives().setZero();
+      a.derivatives()(0) = 1.0;
+      e.derivatives()(1) = 1.0;
+      const Dual r = c.muscles[m].calcActivationRate(e, a);
+      y[2 * nq + m] = r.value();
+      jac[s++] = der(r, 0);
+      jac[s++] = der(r, 1);
+    }
+    // tendon dynamics rows: (a, ft, q_s, v_s), as in the pattern
+    for (int m = 0; m < nm; ++m)
+      for (double v : muscle_jac_[m]) jac[s++] = v;
+  }
+
+  std::shared_ptr<const Core> c_;
+  mutable std::vector<std::vector<double>> muscle_jac_;
+};
+
+
+/// Implicit multibody residual ID(q, v, qdd) - tau(q, v, F~T, u) (N m or N), one row per
+/// coordinate; imposed as an equality path constraint when qdd are controls.
+class ImplicitResidual final : public PointFunction {
+ public:
+  explicit ImplicitResidual(std::shared_ptr<const Core> c)
+      : PointFunction("inverse_dynamics_residual", c->nw(), c->nq), c_(std::move(c)) {
+    const Core& k = *c_;
+    SparsityPattern p;
+    for (int i = 0; i < k.nq; ++i) {
+      for (int j = 0; j < k.nq; ++j) p.emplace_back(i, k.iq(j));
+      for (int j = 0; j < k.nq; ++j) p.emplace_back(i, k.iv(j));
+      for (int m = 0; m < k.nm; ++m) p.emplace_back(i, k.ift(m));
+      for (int r = 0; r < k.nr; ++r) p.emplace_back(i, k.ir(r));
+      for (int j = 0; j < k.nq; ++j) p.emplace_back(i, k.iqdd(j));
+    }
+    setJacobianSparsity(std::move(p));
+  }
+  std::unique_ptr<FunctionWorkspace> createWorkspace() const override {
+    return std::make_unique<DynWs>(*c_);
+  }
+
+ private:
+  void doEval(FunctionWorkspace* b, const double* w, double* y) const override {
+    auto& ws = static_cast<DynWs&>(*b);
+    const Core& c = *c_;
+    std::vector<double> ftdot(c.nm);
+    computeForces(c, ws, w, ftdot.data());
+    Eigen::VectorXd qdd(c.nq), id(c.nq);
+    for (int i = 0; i < c.nq; ++i) qdd[i] = w[c.iqdd(i)];
+    inverseDynamics(c.skel, ws.sk, InVector<double>(ws.q), InVector<double>(ws.v),
+                    InVector<double>(qdd), OutVector<double>(id));
+    for (int i = 0; i < c.nq; ++i) y[i] = id[i] - ws.tau[i];
+  }
+  void doEvalJacobian(FunctionWorkspace* b, const double* w, double* y,
+                      double* jac) const override {
+    auto& ws = static_cast<DynWs&>(*b);
+    const Core& c = *c_;
+    const int nq = c.nq;
+    doEval(b, w, y);
+    muscleAndPassiveJacobians(c, ws, w, rows_);
+    Eigen::MatrixXd dR_dq = -ws.dtau_dq, dR_dv = -ws.dtau_dv;
+    VectorX<Dual> qddd(nq), idd(nq);
+    for (int i = 0; i < nq; ++i) {
+      qddd[i] = Dual(w[c.iqdd(i)]);
+      qddd[i].derivatives().setZero();
+    }
+    for (int cst = 0; cst < 2 * nq; cst += kChunk) {
+      for (int i = 0; i < nq; ++i) {
+        ws.qd_[i] = Dual(ws.q[i]);
+        ws.qd_[i].derivatives().setZero();
+        ws.vd_[i] = Dual(ws.v[i]);
+        ws.vd_[i].derivatives().setZero();
+        ws.taud[i] = Dual(0.0);
+        ws.taud[i].derivatives().setZero();
+      }
+      for (int d = 0; d < kChunk && cst + d < 2 * nq; ++d) {
+        const int i = cst + d;
+        if (i < nq) ws.qd_[i].derivatives()(d) = 1.0;
+        else ws.vd_[i - nq].derivatives()(d) = 1.0;
+      }
+      inverseDynamics(c.skel, ws.skd, InVector<Dual>(ws.qd_), InVector<Dual>(ws.vd_),
+                      InVector<Dual>(qddd), OutVector<Dual>(idd));
+      if (c.nc > 0) c.addContacts(ws.skd, ws.taud);
+      for (int d = 0; d < kChunk && cst + d < 2 * nq; ++d) {
+        const int i = cst + d;
+        for (int r = 0; r < nq; ++r) {
+          const double g = der(idd[r], d) - der(ws.taud[r], d);
+          if (i < nq) dR_dq(r, i) += g;
+          else dR_dv(r, i - nq) += g;
+        }
+      }
+    }
+    Eigen::MatrixXd M(nq, nq);
+    massMatrix(c.skel, ws.sk, InVector<double>(ws.q), OutMatrix<double>(M));
+    size_t s = 0;
+    for (int i = 0; i < nq; ++i) {
+      for (int j = 0; j < nq; ++j) jac[s++] = dR_dq(i, j);
+      for (int j = 0; j < nq; ++j) jac[s++] = dR_dv(i, j);
+      for (int m = 0; m < c.nm; ++m) jac[s++] = -ws.dtau_dft(i, m);
+      for (int r = 0; r < c.nr; ++r) jac[s++] = c.reserve_coord[r] == i ? -c.reserve_scale : 0.0;
+      for (int j = 0; j < nq; ++j) jac[s++] = M(i, j);
+    }
+  }
+  std::shared_ptr<const Core> c_;
+  mutable std::vector<std::vector<double>> rows_;
+};
+}  // namespace
+
+// ------------------------------------------------------------------------------------------
+// Plant
+// ------------------------------------------------------------------------------------------
+MusculoskeletalPlant::~MusculoskeletalPlant() = default;
+
+MusculoskeletalPlant::MusculoskeletalPlant(const ModelDescription& model,
+                                           std::vector<MusclePathPtr> paths,
+                                           const MusculoskeletalPlantOptions& opt) {
+  auto c = std::make_shared<Core>();
+  c->skel = model.buildSkeleton();
+  c->nq = c->skel.numCoordinates();
+  c->nm = static_cast<int>(model.muscles.size());
+  c->nc = static_cast<int>(model.contacts.size());
+  c->implicit = opt.implicit_multibody;
+  c->coord_names = c->skel.coordinateNames();
+  if (static_cast<int>(paths.size()) != c->nm)
+    throw InputError("musculoskeletal plant: " + std::to_string(paths.size()) +
+                     " muscle paths for " + std::to_string(c->nm) + " muscles");
+  for (int m = 0; m < c->nm; ++m) {
+    const auto& ms = model.muscles[m];
+    c->muscle_names.push_back(ms.name);
+    c->muscles.emplace_back(ms.parameters);
+    if (paths[m]->spannedCoordinates().size() > 16)
+      throw InputError("muscle '" + ms.name + "' spans more than 16 coordinates");
+    c->met.push_back(MetabolicMuscleParameters::fromMuscle(
+        ms.parameters, ms.slow_twitch_fraction, ms.specific_tension,
+        model.metabolics.muscle_density));
+  }
+  c->paths = std::move(paths);
+  std::map<std::string, int> group_index;
+  for (const auto& cs : model.contacts) {
+    c->contacts.emplace_back(cs.parameters);
+    c->contact_body.push_back(c->skel.bodyIndex(cs.body));
+    c->contact_loc.push_back(cs.location);
+    std::string g = cs.body;
+    if (g.size() > 2 && g.compare(g.size() - 2, 2, "_r") == 0) g = "right";
+    else if (g.size() > 2 && g.compare(g.size() - 2, 2, "_l") == 0) g = "left";
+    if (!group_index.count(g)) {
+      group_index[g] = static_cast<int>(c->groups.size());
+      c->groups.push_back(g);
+    }
+    c->contact_group.push_back(group_index[g]);
+  }
+  for (const auto& mk : model.markers) {
+    c->marker_names.push_back(mk.name);
+    c->marker_body.push_back(c->skel.bodyIndex(mk.body));
+    c->marker_loc.push_back(mk.location);
+  }
+  for (const auto& l : model.coordinate_limits)
+    c->limits.push_back({c->skel.coordinateIndex(l.coordinate), l});
+  for (int j = 0; j < c->nq; ++j)
+    for (const auto& pat : opt.reserve_coordinates)
+      if (globMatch(pat, c->coord_names[j])) {
+        c->reserve_coord.push_back(j);
+        break;
+      }
+  c->nr = static_cast<int>(c->reserve_coord.size());
+  c->reserve_scale = opt.reserve_optimal_force;
+  const std::string mm = opt.metabolic_model.empty() ? model.metabolics.model : opt.metabolic_model;
+  if (mm != "bhargava2004" && mm != "umberger2003")
+    throw InputError("metabolic model '" + mm + "': expected bhargava2004 or umberger2003");
+  c->umberger = mm == "umberger2003";
+  c->basal = model.metabolics.basal_rate * c->skel.totalMass();
+
+  // variables
+  for (int j = 0; j < c->nq; ++j) {
+    const auto& co = c->skel.coordinate(j);
+    const bool finite = std::isfinite(co.min_value) && std::isfinite(co.max_value);
+    VariableInfo v = var("q/" + co.name, "rad|m", co.min_value, co.max_value, 1.0);
+    v.guess = co.default_value;
+    states_.push_back(v);
+    (void)finite;
+  }
+  for (int j = 0; j < c->nq; ++j)
+    states_.push_back(var("v/" + c->coord_names[j], "rad/s|m/s", -50.0, 50.0, 10.0));
+  for (int m = 0; m < c->nm; ++m)
+    states_.push_back(var("a/" + c->muscle_names[m], "-", opt.min_excitation, 1.0, 1.0));
+  for (int m = 0; m < c->nm; ++m)
+    states_.push_back(var("ft/" + c->muscle_names[m], "-", 0.0, 5.0, 1.0));
+  for (int m = 0; m < c->nm; ++m)
+    controls_.push_back(var("e/" + c->muscle_names[m], "-", opt.min_excitation, 1.0, 1.0));
+  for (int k = 0; k < c->nr; ++k)
+    controls_.push_back(var("tau/" + c->coord_names[c->reserve_coord[k]], "-",
+                            -opt.reserve_bound, opt.reserve_bound, 1.0));
+  if (c->implicit)
+    for (int j = 0; j < c->nq; ++j)
+      controls_.push_back(var("qdd/" + c->coord_names[j], "rad/s^2|m/s^2",
+                              -opt.acceleration_bound, opt.acceleration_bound, 100.0));
+  core_ = c;
+  dynamics_ = std::make_shared<Dynamics>(c);
+
+  // output names
+  for (const char* ax : {"x", "y", "z"}) output_names_.push_back(std::string("com/") + ax);
+  for (const char* ax : {"x", "y", "z"}) output_names_.push_back(std::string("com_velocity/") + ax);
+  for (const auto& g : c->groups)
+    for (const char* ax : {"x", "y", "z"}) output_names_.push_back("grf/" + g + "/" + ax);
+  for (const char* ax : {"x", "y", "z"}) output_names_.push_back(std::string("grf/total/") + ax);
+  for (const auto& mk : c->marker_names)
+    for (const char* ax : {"x", "y", "z"}) {
+      output_names_.push_back("marker/" + mk + "/" + ax);
+      output_names_.push_back("marker_velocity/" + mk + "/" + ax);
+    }
+  output_names_.push_back("metabolic_rate");
+  output_names_.push_back("metabolic_rate_with_basal");
+  for (const char* t : {"activation_heat", "maintenance_heat", "shortening_heat", "mechanical_work"})
+    output_names_.push_back(std::string("metabolic/") + t);
+  for (const auto& m : c->muscle_names) {
+    output_names_.push_back("muscle_force/" + m);
+    output_names_.push_back("metabolic_rate/" + m);
+  }
+}
+
+const SkeletonModel& MusculoskeletalPlant::skeleton() const { return core_->skel; }
+int MusculoskeletalPlant::numCoordinates() const { return core_->nq; }
+int MusculoskeletalPlant::numMuscles() const { return core_->nm; }
+int MusculoskeletalPlant::numContacts() const { return core_->nc; }
+double MusculoskeletalPlant::totalMass() const { return core_->skel.totalMass(); }
+
+std::vector<std::string> MusculoskeletalPlant::outputNames() const { return output_names_; }
+
+std::string MusculoskeletalPlant::outputUnit(const std::string& n) const {
+  if (n.rfind("com/", 0) == 0 || n.rfind("marker/", 0) == 0) return "m";
+  if (n.rfind("marker_velocity/", 0) == 0) return "m/s";
+  if (n.rfind("com_velocity/", 0) == 0) return "m/s";
+  if (n.rfind("grf/", 0) == 0 || n.rfind("muscle_force/", 0) == 0) return "N";
+  if (n.rfind("metabolic", 0) == 0) return "W";
+  return "";
+}
+
+std::string MusculoskeletalPlant::summary() const {
+  std::ostringstream os;
+  os << "musculoskeletal plant: " << core_->nq << " coordinates, " << core_->nm << " muscles, "
+     << core_->nc << " contacts, " << core_->nr << " reserve actuators, mass "
+     << core_->skel.totalMass() << " kg, metabolics "
+     << (core_->umberger ? "umberger2003" : "bhargava2004")
+     << (core_->implicit ? ", implicit multibody dynamics" : "");
+  return os.str();
+}
+
+// ------------------------------------------------------------------------------------------
+// Outputs
+// ------------------------------------------------------------------------------------------
+namespace {
+
+struct OutSpec {
+  enum Kind { Com, ComVel, Grf, Marker, MarkerVel, MuscleForce, Metabolic, MetabolicBasal, MetabolicTerm, MetabolicMuscle };
+  Kind kind;
+  int axis = 0;   // 0..2 or metabolic term index
+  int index = -1; // group (-1 = total) or muscle
+};
+
+class Outputs final : public PointFunction {
+ public:
+  Outputs(std::shared_ptr<const Core> c, std::vector<OutSpec> specs, std::string name)
+      : PointFunction(std::move(name), c->nw(), static_cast<int>(specs.size())),
+        c_(std::move(c)), specs_(std::move(specs)) {
+    const Core& k = *c_;
+    SparsityPattern p;
+    for (size_t r = 0; r < specs_.size(); ++r) {
+      std::set<int> cols;
+      const auto& s = specs_[r];
+      auto muscleCols = [&](int m) {
+        cols.insert(k.ie(m));
+        cols.insert(k.ia(m));
+        cols.insert(k.ift(m));
+        for (int j : k.paths[m]->spannedCoordinates()) {
+          cols.insert(k.iq(j));
+          cols.insert(k.iv(j));
+        }
+      };
+      switch (s.kind) {
+        case OutSpec::Com:
+          for (int j = 0; j < k.nq; ++j) cols.insert(k.iq(j));
+          break;
+        case OutSpec::Marker:
+          for (int j = 0; j < k.nq; ++j) cols.insert(k.iq(j));
+          break;
+        case OutSpec::ComVel:
+        case OutSpec::MarkerVel:
+        case OutSpec::Grf:
+          for (int j = 0; j < k.nq; ++j) {
+            cols.insert(k.iq(j));
+            cols.insert(k.iv(j));
+          }
+          break;
+        case OutSpec::MuscleForce: cols.insert(k.ift(s.index)); break;
+        case OutSpec::MetabolicMuscle: muscleCols(s.index); break;
+        default:
+          for (int m = 0; m < k.nm; ++m) muscleCols(m);
+      }
+      for (int cidx : cols) p.emplace_back(static_cast<int>(r), cidx);
+      kin_ = kin_ || s.kind <= OutSpec::MarkerVel;
+      met_ = met_ || (s.kind >= OutSpec::Metabolic);
+    }
+    setJacobianSparsity(std::move(p));
+  }
+  struct Ws final : FunctionWorkspace {
+    Ws(const Core& c) : sk(c.skel), skd(c.skel), q(c.nq), v(c.nq), qd(c.nq), vd(c.nq), tau(c.nq), taud(c.nq) {}
+    SkeletonWorkspace<double> sk;
+    SkeletonWorkspace<Dual> skd;
+    VectorX<double> q, v;
+    VectorX<Dual> qd, vd;
+    VectorX<double> tau;
+    VectorX<Dual> taud;
+  };
+  std::unique_ptr<FunctionWorkspace> createWorkspace() const override {
+    return std::make_unique<Ws>(*c_);
+  }
+
+ private:
+  template <class T>
+  void kinematic(const Core& k, SkeletonWorkspace<T>& sk, const VectorX<T>& q,
+                 const VectorX<T>& v, VectorX<T>& tau, T* y) const {
+    forwardKinematics(k.skel, sk, InVector<T>(q), InVector<T>(v));
+    std::vector<Vector3<T>> F(k.nc);
+    if (k.nc) k.addContacts(sk, tau, &F);
+    const Vector3<T> com = centerOfMassPosition(k.skel, sk);
+    const Vector3<T> comv = centerOfMassVelocity(k.skel, sk);
+    for (size_t r = 0; r < specs_.size(); ++r) {
+      const auto& s = specs_[r];
+      if (s.kind == OutSpec::Com) y[r] = com[s.axis];
+      else if (s.kind == OutSpec::ComVel) y[r] = comv[s.axis];
+      else if (s.kind == OutSpec::Marker || s.kind == OutSpec::MarkerVel) {
+        const Vector3<T> lp = k.marker_loc[s.index].cast<T>();
+        y[r] = s.kind == OutSpec::Marker ? pointPosition(sk, k.marker_body[s.index], InPoint<T>(lp))[s.axis]
+                                         : pointVelocity(sk, k.marker_body[s.index], InPoint<T>(lp))[s.axis];
+      } else if (s.kind == OutSpec::Grf) {
+        T sum = T(0.0);
+        for (int c = 0; c < k.nc; ++c)
+          if (s.index < 0 || k.contact_group[c] == s.index) sum += F[c][s.axis];
+        y[r] = sum;
+      }
+    }
+  }
+  /// Muscle-local outputs for muscle m (T = double or Dual on local inputs).
+  template <class T>
+  void muscleOutputs(const Core& k, int m, const T& e, const T& a, const T& ft, const T* qs,
+                     const T* vs, T* y, double sign_basal) const {
+    T ts[16];
+    MuscleOutputs<T> mo;
+    k.muscleLocal(m, a, ft, qs, vs, ts, &mo);
+    const MetabolicRates<T> rates = k.metabolicRates(m, e, a, mo);
+    for (size_t r = 0; r < specs_.size(); ++r) {
+      const auto& s = specs_[r];
+      switch (s.kind) {
+        case OutSpec::Metabolic:
+        case OutSpec::MetabolicBasal: y[r] += rates.total; break;
+        case OutSpec::MetabolicMuscle:
+          if (s.index == m) y[r] += rates.total;
+          break;
+        case OutSpec::MetabolicTerm:
+          y[r] += s.axis == 0 ? rates.activation_heat
+                  : s.axis == 1 ? rates.maintenance_heat
+                  : s.axis == 2 ? rates.shortening_heat
+                                : rates.mechanical_work;
+          break;
+        default: break;
+      }
+    }
+  }
+  bool needsMuscle(int m) const {
+    for (const auto& s : specs_)
+      if (s.kind == OutSpec::Metabolic || s.kind == OutSpec::MetabolicBasal ||
+          s.kind == OutSpec::MetabolicTerm || (s.kind == OutSpec::MetabolicMuscle && s.index == m))
+        return true;
+    return false;
+  }
+  void doEval(FunctionWorkspace* b, const double* w, double* y) const override {
+    auto& ws = static_cast<Ws&>(*b);
+    const Core& k = *c_;
+    for (size_t r = 0; r < specs_.size(); ++r) {
+      y[r] = 0.0;
+      if (specs_[r].kind == OutSpec::MetabolicBasal) y[r] = k.basal;
+      if (specs_[r].kind == OutSpec::MuscleForce)
+        y[r] = k.muscles[specs_[r].index].parameters().max_isometric_force * w[k.ift(specs_[r].index)];
+    }
+    if (kin_) {
+      for (int j = 0; j < k.nq; ++j) ws.q[j] = w[k.iq(j)], ws.v[j] = w[k.iv(j)];
+      ws.tau.setZero();
+      std::vector<double> tmp(specs_.size(), 0.0);
+      kinematic(k, ws.sk, ws.q, ws.v, ws.tau, tmp.data());
+      for (size_t r = 0; r < specs_.size(); ++r)
+        if (specs_[r].kind <= OutSpec::MarkerVel) y[r] = tmp[r];
+    }
+    if (met_) {
+      double qs[16], vs[16];
+      for (int m = 0; m < k.nm; ++m) {
+        if (!needsMuscle(m)) continue;
+        const auto& sp = k.paths[m]->spannedCoordinates();
+        for (size_t j = 0; j < sp.size(); ++j) qs[j] = w[k.iq(sp[j])], vs[j] = w[k.iv(sp[j])];
+        muscleOutputs(k, m, w[k.ie(m)], w[k.ia(m)], w[k.ift(m)], qs, vs, y, 1.0);
+      }
+    }
+  }
+  void doEvalJacobian(FunctionWorkspace* b, const double* w, double* y,
+                      double* jac) const override {
+    auto& ws = static_cast<Ws&>(*b);
+    const Core& k = *c_;
+    doEval(b, w, y);
+    const int nw = numInputs();
+    // dense scratch rows
+    dense_.assign(specs_.size() * static_cast<size_t>(nw), 0.0);
+    for (size_t r = 0; r < specs_.size(); ++r)
+      if (specs_[r].kind == OutSpec::MuscleForce)
+        dense_[r * nw + k.ift(specs_[r].index)] =
+            k.muscles[specs_[r].index].parameters().max_isometric_force;
+    if (kin_) {
+      std::vector<Dual> yd(specs_.size());
+      for (int cst = 0; cst < 2 * k.nq; cst += kChunk) {
+        for (int j = 0; j < k.nq; ++j) {
+          ws.qd[j] = Dual(w[k.iq(j)]);
+          ws.qd[j].derivatives().setZero();
+          ws.vd[j] = Dual(w[k.iv(j)]);
+          ws.vd[j].derivatives().setZero();
+          ws.taud[j] = Dual(0.0);
+          ws.taud[j].derivatives().setZero();
+        }
+        for (int d = 0; d < kChunk && cst + d < 2 * k.nq; ++d) {
+          const int i = cst + d;
+          if (i < k.nq) ws.qd[i].derivatives()(d) = 1.0;
+          else ws.vd[i - k.nq].derivatives()(d) = 1.0;
+        }
+        for (auto& v : yd) v = Dual(0.0), v.derivatives().setZero();
+        kinematic(k, ws.skd, ws.qd, ws.vd, ws.taud, yd.data());
+        for (size_t r = 0; r < specs_.size(); ++r) {
+          if (specs_[r].kind > OutSpec::MarkerVel) continue;
+          for (int d = 0; d < kChunk && cst + d < 2 * k.nq; ++d) {
+            const int i = cst + d;
+            dense_[r * nw + (i < k.nq ? k.iq(i) : k.iv(i - k.nq))] = der(yd[r], d);
+          }
+        }
+      }
+    }
+    if (met_) {
+      std::vector<Dual> yd(specs_.size());
+      for (int m = 0; m < k.nm; ++m) {
+        if (!needsMuscle(m)) continue;
+        const auto& sp = k.paths[m]->spannedCoordinates();
+        const int ns = static_cast<int>(sp.size());
+        std::vector<int> idx = {k.ie(m), k.ia(m), k.ift(m)};
+        for (int j : sp) idx.push_back(k.iq(j));
+        for (int j : sp) idx.push_back(k.iv(j));
+        const int n = static_cast<int>(idx.size());
+        Dual in[3 + 32];
+        for (int cst = 0; cst < n; cst += kChunk) {
+          for (int i = 0; i < n; ++i) {
+            in[i] = Dual(w[idx[i]]);
+            in[i].derivatives().setZero();
+            if (i >= cst && i < cst + kChunk) in[i].derivatives()(i - cst) = 1.0;
+          }
+          for (auto& v : yd) v = Dual(0.0), v.derivatives().setZero();
+          muscleOutputs(k, m, in[0], in[1], in[2], in + 3, in + 3 + ns, yd.data(), 1.0);
+          for (size_t r = 0; r < specs_.size(); ++r) {
+            if (specs_[r].kind < OutSpec::Metabolic) continue;
+            for (int d = 0; d < kChunk && cst + d < n; ++d)
+              dense_[r * nw + idx[cst + d]] += der(yd[r], d);
+          }
+        }
+      }
+    }
+    size_t s = 0;
+    for (const auto& [r, col] : jacobianSparsity()) jac[s++] = dense_[r * nw + col];
+  }
+  std::shared_ptr<const Core> c_;
+  std::vector<OutSpec> specs_;
+  bool kin_ = false, met_ = false;
+  mutable std::vector<double> dense_;
+};
+
+}  // namespace
+
+PointFunctionPtr MusculoskeletalPlant::outputs(const std::vector<std::string>& names) const {
+  std::vector<OutSpec> specs;
+  const Core& c = *core_;
+  auto axisOf = [](char ch) { return ch == 'x' ? 0 : ch == 'y' ? 1 : 2; };
+  for (const auto& n : names) {
+    if (indexOf(output_names_, n) < 0)
+      throw InputError("plant has no output '" + n + "'" + didYouMean(n, output_names_));
+    OutSpec s{OutSpec::Com};
+    if (n.rfind("com/", 0) == 0) {
+      s = {OutSpec::Com, axisOf(n.back())};
+    } else if (n.rfind("com_velocity/", 0) == 0) {
+      s = {OutSpec::ComVel, axisOf(n.back())};
+    } else if (n.rfind("grf/", 0) == 0) {
+      const std::string g = n.substr(4, n.size() - 6);
+      s = {OutSpec::Grf, axisOf(n.back()), g == "total" ? -1 : indexOf(c.groups, g)};
+    } else if (n.rfind("marker/", 0) == 0) {
+      s = {OutSpec::Marker, axisOf(n.back()), indexOf(c.marker_names, n.substr(7, n.size() - 9))};
+    } else if (n.rfind("marker_velocity/", 0) == 0) {
+      s = {OutSpec::MarkerVel, axisOf(n.back()),
+           indexOf(c.marker_names, n.substr(16, n.size() - 18))};
+    } else if (n == "metabolic_rate") {
+      s = {OutSpec::Metabolic};
+    } else if (n == "metabolic_rate_with_basal") {
+      s = {OutSpec::MetabolicBasal};
+    } else if (n.rfind("metabolic/", 0) == 0) {
+      const std::string t = n.substr(10);
+      s = {OutSpec::MetabolicTerm, t == "activation_heat" ? 0 : t == "maintenance_heat" ? 1
+                                                        : t == "shortening_heat"    ? 2 : 3};
+    } else if (n.rfind("muscle_force/", 0) == 0) {
+      s = {OutSpec::MuscleForce, 0, indexOf(c.muscle_names, n.substr(13))};
+    } else if (n.rfind("metabolic_rate/", 0) == 0) {
+      s = {OutSpec::MetabolicMuscle, 0, indexOf(c.muscle_names, n.substr(15))};
+    }
+    specs.push_back(s);
+  }
+  std::string nm = names.size() == 1 ? names[0] : "outputs";
+  return std::make_shared<Outputs>(core_, std::move(specs), nm);
+}
+
+std::vector<PathConstraint> MusculoskeletalPlant::pathConstraints() const {
+  if (!core_->implicit) return {};
+  const int nq = core_->nq;
+  return {PathConstraint{"inverse_dynamics_residual", std::make_shared<ImplicitResidual>(core_),
+                         std::vector<double>(nq, 0.0), std::vector<double>(nq, 0.0)}};
+}
+
+}  // namespace dynopt::bodies

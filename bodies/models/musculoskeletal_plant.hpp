@@ -1,0 +1,90 @@
+#pragma once
+/// \file musculoskeletal_plant.hpp
+/// `MusculoskeletalPlant`: skeleton + Hill muscles with elastic tendons + smooth ground
+/// contacts + passive joint moments, composed into an engine `Plant`.
+///
+/// States (names): q/<coordinate> (rad or m), v/<coordinate> (rad/s or m/s),
+/// a/<muscle> (activation, -), ft/<muscle> (normalised tendon force F^T / F^M_o, -).
+/// Controls: e/<muscle> (excitation, -), optional tau/<coordinate> (reserve moment, in units of
+/// `reserve_optimal_force` N m or N per unit control).
+/// Dynamics: \f$\dot q = v\f$, \f$\dot v = M(q)^{-1}(\tau(q, v, \tilde F^T, u) - h(q, v))\f$,
+/// \f$\dot a = f_a(e, a)\f$, \f$\dot{\tilde F}{}^T = f_T(a, \tilde F^T, l^{MT}(q), v^{MT}(q, v))\f$
+/// with \f$\tau = \sum_m r_m(q) F^T_m + \sum_c J_c^T F_c(q, v) + \tau_{passive}(q, v) +
+/// \tau_{reserve}\f$ and moment arms \f$r_m = -\partial l^{MT}_m / \partial q\f$ from the muscle
+/// path model.
+///
+/// Derivatives (exact, first order): the skeleton block by \f$\partial \ddot q / \partial x =
+/// M^{-1}(\partial\tau/\partial x - \partial ID/\partial x|_{\ddot q})\f$ with chunked AD of
+/// the inverse dynamics; muscles by AD over each muscle's own small input
+/// (a, F~T, spanned q and v); contacts by chunked AD over (q, v). No exact Hessian: use the
+/// limited-memory Hessian with this plant (as Moco and PredSim do for gait).
+///
+/// Implicit multibody option (Falisse et al. 2019): accelerations become controls
+/// qdd/<coordinate>, \f$\dot v = \ddot q\f$, and the inverse-dynamics residual
+/// \f$ID(q, v, \ddot q) - \tau = 0\f$ is a plant path constraint (see `pathConstraints()`).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bodies/contact/ground_contact.hpp"
+#include "bodies/metabolics/muscle_metabolics.hpp"
+#include "bodies/models/model_description.hpp"
+#include "bodies/muscle/hill_muscle.hpp"
+#include "bodies/skeleton/skeleton_model.hpp"
+#include "engine/ocp/plant.hpp"
+#include "engine/ocp/problem.hpp"
+
+namespace dynopt::bodies {
+
+/// Length of one musculotendon path as a smooth function of the coordinates it spans.
+class MusclePathModel {
+ public:
+  virtual ~MusclePathModel() = default;
+  /// Global indices of the coordinates the length depends on.
+  virtual const std::vector<int>& spannedCoordinates() const = 0;
+  /// Length (m) and its gradient (m per rad or m/m) with respect to the spanned coordinates.
+  virtual void lengthAndGradient(const double* q_spanned, double& length, double* grad) const = 0;
+  virtual void lengthAndGradient(const Dual* q_spanned, Dual& length, Dual* grad) const = 0;
+};
+using MusclePathPtr = std::shared_ptr<const MusclePathModel>;
+
+struct MusculoskeletalPlantOptions {
+  /// Coordinates (globs) that get a reserve actuator control tau/<coordinate>.
+  std::vector<std::string> reserve_coordinates;
+  double reserve_optimal_force = 1.0;  ///< N m (or N) per unit reserve control
+  double reserve_bound = 1.0;          ///< |reserve control| bound (-)
+  bool implicit_multibody = false;     ///< accelerations as controls + ID residual
+  double acceleration_bound = 1000.0;  ///< |qdd| bound in the implicit form (rad/s^2 or m/s^2)
+  double min_excitation = 0.0;         ///< excitation lower bound (-)
+  std::string metabolic_model = "";    ///< override of the model's setting ("" = model's)
+};
+
+class MusculoskeletalPlant final : public Plant {
+ public:
+  MusculoskeletalPlant(const ModelDescription& model, std::vector<MusclePathPtr> paths,
+                       const MusculoskeletalPlantOptions& options = {});
+  ~MusculoskeletalPlant() override;
+
+  PointFunctionPtr dynamics() const override { return dynamics_; }
+  std::vector<std::string> outputNames() const override;
+  std::string outputUnit(const std::string& name) const override;
+  PointFunctionPtr outputs(const std::vector<std::string>& names) const override;
+  std::vector<PathConstraint> pathConstraints() const override;
+  std::string summary() const override;
+
+  const SkeletonModel& skeleton() const;
+  int numCoordinates() const;
+  int numMuscles() const;
+  int numContacts() const;
+  double totalMass() const;
+  /// Shared evaluation core (exposed for tests and `dynopt simulate`).
+  struct Core;
+  const Core& core() const { return *core_; }
+
+ private:
+  std::shared_ptr<Core> core_;
+  PointFunctionPtr dynamics_;
+  std::vector<std::string> output_names_;
+};
+
+}  // namespace dynopt::bodies

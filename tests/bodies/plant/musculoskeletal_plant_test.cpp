@@ -1,0 +1,184 @@
+// MusculoskeletalPlant on a small hand-built model: derivatives against finite differences.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "bodies/models/musculoskeletal_plant.hpp"
+#include "engine/function/derivative_check.hpp"
+
+using namespace dynopt;
+using namespace dynopt::bodies;
+
+namespace {
+
+/// L(q) = l0 + sum_j c_j q_j + 0.5 d q_0^2 over the spanned coordinates.
+class PolyPath final : public MusclePathModel {
+ public:
+  PolyPath(std::vector<int> span, double l0, std::vector<double> c, double d)
+      : span_(std::move(span)), l0_(l0), c_(std::move(c)), d_(d) {}
+  const std::vector<int>& spannedCoordinates() const override { return span_; }
+  void lengthAndGradient(const double* q, double& L, double* g) const override { eval(q, L, g); }
+  void lengthAndGradient(const Dual* q, Dual& L, Dual* g) const override { eval(q, L, g); }
+
+ private:
+  template <class T>
+  void eval(const T* q, T& L, T* g) const {
+    L = T(l0_);
+    for (size_t j = 0; j < span_.size(); ++j) {
+      L += c_[j] * q[j];
+      g[j] = T(c_[j]);
+    }
+    L += 0.5 * d_ * q[0] * q[0];
+    g[0] += d_ * q[0];
+  }
+  std::vector<int> span_;
+  double l0_;
+  std::vector<double> c_;
+  double d_;
+};
+
+ModelDescription smallModel() {
+  ModelDescription m;
+  m.name = "test_leg";
+  auto box = [](const std::string& name, double mass, double len) {
+    BodySpec b;
+    b.name = name;
+    b.mass = mass;
+    b.com = {0.0, -0.5 * len, 0.0};
+    b.inertia = Eigen::Vector3d(mass * len * len / 12, 0.01 * mass, mass * len * len / 12).asDiagonal();
+    return b;
+  };
+  JointSpec j0 = JointSpec::slider("ground_pelvis", "pelvis_ty", Eigen::Vector3d::UnitY());
+  j0.coordinates[0].default_value = 0.95;
+  m.bodies.push_back({box("pelvis", 20.0, 0.2), "ground", j0});
+  JointSpec hip = JointSpec::hinge("hip", "hip_flexion", Eigen::Vector3d::UnitZ());
+  m.bodies.push_back({box("thigh", 8.0, 0.45), "pelvis", hip});
+  JointSpec knee = JointSpec::hinge("knee", "knee_angle", Eigen::Vector3d::UnitZ());
+  knee.parent_frame = RigidTransform::fromTranslation({0.0, -0.45, 0.0});
+  m.bodies.push_back({box("shank_r", 3.5, 0.45), "thigh", knee});
+  MuscleSpec hipm;
+  hipm.name = "hip_flexor";
+  hipm.parameters.max_isometric_force = 1500;
+  hipm.parameters.optimal_fiber_length = 0.1;
+  hipm.parameters.tendon_slack_length = 0.1;
+  m.muscles.push_back(hipm);
+  MuscleSpec bi = hipm;
+  bi.name = "biarticular";
+  bi.parameters.pennation_at_optimal = 0.2;
+  m.muscles.push_back(bi);
+  for (double x : {-0.05, 0.1}) {
+    ContactSpec c;
+    c.name = "heel" + std::to_string(x);
+    c.body = "shank_r";
+    c.location = {x, -0.45, 0.0};
+    m.contacts.push_back(c);
+  }
+  m.markers.push_back({"toe", "shank_r", {0.12, -0.46, 0.01}});
+  CoordinateLimitSpec lim;
+  lim.coordinate = "knee_angle";
+  lim.damping = 0.5;
+  lim.stiffness = 1.0;
+  lim.limit_lower = -2.0;
+  lim.limit_upper = 0.1;
+  lim.limit_stiffness = 2.0;
+  m.coordinate_limits.push_back(lim);
+  return m;
+}
+
+std::vector<MusclePathPtr> smallPaths() {
+  return {std::make_shared<PolyPath>(std::vector<int>{1}, 0.21, std::vector<double>{-0.04}, 0.01),
+          std::make_shared<PolyPath>(std::vector<int>{1, 2}, 0.22,
+                                     std::vector<double>{0.03, -0.02}, -0.01)};
+}
+
+std::vector<double> randomState(const Plant& p, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> U(-0.3, 0.3);
+  const auto pl = p.pointLayout();
+  std::vector<double> w(pl.size());
+  w[0] = 0.1;
+  w[pl.x(0)] = 0.9 + 0.05 * U(rng);  // pelvis height: foot near the ground
+  for (int i = 1; i < 3; ++i) w[pl.x(i)] = U(rng);
+  for (int i = 3; i < 6; ++i) w[pl.x(i)] = 2 * U(rng);
+  for (int m = 0; m < 2; ++m) {
+    w[pl.x(6 + m)] = 0.3 + U(rng);  // activation
+    w[pl.x(8 + m)] = 0.4 + U(rng);  // tendon force
+    w[pl.u(m)] = 0.5 + U(rng);
+  }
+  return w;
+}
+
+}  // namespace
+
+TEST(MusculoskeletalPlant, LayoutAndNames) {
+  MusculoskeletalPlantOptions o;
+  o.reserve_coordinates = {"hip*"};
+  MusculoskeletalPlant p(smallModel(), smallPaths(), o);
+  EXPECT_EQ(p.numStates(), 2 * 3 + 2 * 2);
+  EXPECT_EQ(p.numControls(), 2 + 1);
+  EXPECT_EQ(p.states()[0].name, "q/pelvis_ty");
+  EXPECT_EQ(p.states()[6].name, "a/hip_flexor");
+  EXPECT_EQ(p.controls()[2].name, "tau/hip_flexion");
+  EXPECT_THROW(p.outputs({"com/w"}), InputError);
+}
+
+TEST(MusculoskeletalPlant, DynamicsJacobianMatchesFiniteDifferences) {
+  MusculoskeletalPlantOptions o;
+  o.reserve_coordinates = {"*"};
+  o.reserve_optimal_force = 20.0;
+  MusculoskeletalPlant p(smallModel(), smallPaths(), o);
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const auto w = randomState(p, seed);
+    const auto r = checkPointFunction(*p.dynamics(), w, 1e-6, 1e-6);
+    EXPECT_TRUE(r.ok(1e-6)) << r.max_error << " at " << r.worst << " missing " << r.missing;
+  }
+}
+
+TEST(MusculoskeletalPlant, OutputsJacobianMatchesFiniteDifferences) {
+  MusculoskeletalPlant p(smallModel(), smallPaths());
+  const auto f = p.outputs({"com/y", "com_velocity/x", "grf/right/y", "grf/total/x",
+                            "metabolic_rate", "metabolic/shortening_heat",
+                            "muscle_force/biarticular", "metabolic_rate/hip_flexor",
+                            "marker/toe/y", "marker_velocity/toe/x"});
+  for (unsigned seed : {4u, 5u}) {
+    const auto w = randomState(p, seed);
+    const auto r = checkPointFunction(*f, w, 1e-6, 1e-6);
+    EXPECT_TRUE(r.ok(1e-6)) << r.max_error << " at " << r.worst << " missing " << r.missing;
+    std::vector<double> y(f->numOutputs());
+    auto ws = f->createWorkspace();
+    f->eval(ws.get(), w.data(), y.data());
+    // the smooth Bhargava model clamps the total at >= 0 (strongly lengthening muscles give ~0)
+    EXPECT_GE(y[4], 0.0) << "metabolic rate " << y[4] << " shortening " << y[5] << " F " << y[6];
+  }
+}
+
+TEST(MusculoskeletalPlant, ImplicitFormDerivativesAndConsistency) {
+  MusculoskeletalPlantOptions o;
+  o.reserve_coordinates = {"*"};
+  o.reserve_optimal_force = 20.0;
+  o.implicit_multibody = true;
+  MusculoskeletalPlant imp(smallModel(), smallPaths(), o);
+  o.implicit_multibody = false;
+  MusculoskeletalPlant exp(smallModel(), smallPaths(), o);
+  EXPECT_EQ(imp.numControls(), exp.numControls() + 3);
+  const auto pcs = imp.pathConstraints();
+  ASSERT_EQ(pcs.size(), 1u);
+  for (unsigned seed : {7u, 8u}) {
+    // explicit accelerations plugged into the implicit residual give zero
+    const auto we = randomState(exp, seed);
+    std::vector<double> xdot(exp.numStates());
+    auto wsx = exp.dynamics()->createWorkspace();
+    exp.dynamics()->eval(wsx.get(), we.data(), xdot.data());
+    std::vector<double> wi = we;
+    wi.resize(imp.pointLayout().size());
+    for (int i = 0; i < 3; ++i) wi[imp.pointLayout().u(exp.numControls() + i)] = xdot[3 + i];
+    std::vector<double> r(3);
+    auto wsr = pcs[0].fn->createWorkspace();
+    pcs[0].fn->eval(wsr.get(), wi.data(), r.data());
+    for (double v : r) EXPECT_NEAR(v, 0.0, 1e-8);
+    const auto c1 = checkPointFunction(*pcs[0].fn, wi, 1e-6, 1e-6);
+    EXPECT_TRUE(c1.ok(1e-6)) << c1.max_error << " at " << c1.worst << " missing " << c1.missing;
+    const auto c2 = checkPointFunction(*imp.dynamics(), wi, 1e-6, 1e-6);
+    EXPECT_TRUE(c2.ok(1e-6)) << c2.max_error << " at " << c2.worst << " missing " << c2.missing;
+  }
+}
