@@ -423,6 +423,7 @@ TEST(Cli, CheckAcceptsEveryShippedConfig) {
   for (const auto& e : fs::recursive_directory_iterator(fs::path(DYNOPT_SOURCE_DIR) / "configs")) {
     if (!e.is_regular_file() || e.path().extension() != ".yaml") continue;
     if (e.path().string().find("/fragments/") != std::string::npos) continue;  // include-only
+    if (e.path().string().find("/models/") != std::string::npos) continue;  // model files
     ++n;
     const Result r = box.run("check '" + e.path().string() + "'");
     EXPECT_EQ(r.code, 0) << e.path() << "\n" << r.err;
