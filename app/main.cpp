@@ -1,5 +1,6 @@
 /// \file main.cpp
-/// The `dynopt` command-line tool: run, check and describe YAML tasks.
+/// The `dynopt` command-line tool: run, check and describe YAML tasks; check, import and
+/// simulate musculoskeletal models.
 ///
 /// Exit codes: 0 converged; 1 internal error; 2 bad input (message on stderr, nothing
 /// written); 3 the solver did not converge (results still written, summary.json says
@@ -23,6 +24,11 @@
 #include "engine/solver/ipopt_solver.hpp"
 #include "engine/study/study.hpp"
 #include "engine/sweep/sweep.hpp"
+#include "bodies/models/model_file.hpp"
+#include "bodies/models/model_summary.hpp"
+#include "bodies/models/osim_import.hpp"
+#include "tasks/musculoskeletal/musculoskeletal_setup.hpp"
+#include "tasks/musculoskeletal/simulate.hpp"
 #include "tasks/register/register_all.hpp"
 
 namespace {
@@ -39,9 +45,12 @@ const char* const kUsage =
     "commands:\n"
     "  run TASK.yaml       solve a task and write a results folder\n"
     "  check TASK.yaml     validate a task and print the problem size and variable layout\n"
+    "  check MODEL.yaml    read a model file and print its summary (counts, mass, path fits)\n"
     "  describe [NAME]     list registered components and their fields (NAME: a type such as\n"
     "                      control_effort, a kind such as cost, or 'task' for the file layout)\n"
     "  sweep SWEEP.yaml    solve a task over a grid of --set values in parallel processes\n"
+    "  simulate MODEL.yaml forward-simulate a model with given excitations (CVODES)\n"
+    "  import-osim IN.osim convert an OpenSim model to a dynopt model file\n"
     "\n"
     "options:\n"
     "  -h, --help          help (also after a command: dynopt run --help)\n"
@@ -69,9 +78,13 @@ const char* const kRunUsage =
 
 const char* const kCheckUsage =
     "usage: dynopt check TASK.yaml [--set KEY.PATH=VALUE]... [--check-derivatives]\n"
+    "       dynopt check MODEL.yaml\n"
     "\n"
     "Reads the task strictly, builds plant, problem, transcription and initial guess, and prints\n"
     "the variables with their bounds, the costs and constraints and the NLP size. Writes nothing.\n"
+    "A model file (top-level key 'bodies') is read strictly instead and summarised: bodies,\n"
+    "coordinates, muscles (per side and region), contacts, total mass and the path surrogates'\n"
+    "fit errors (without refitting them).\n"
     "Exit codes: 0 valid, 2 bad input.\n";
 
 const char* const kDescribeUsage =
@@ -79,7 +92,8 @@ const char* const kDescribeUsage =
     "\n"
     "Without NAME: the task file layout and every registered component with its fields (key,\n"
     "type, unit, default, meaning). NAME may be 'task', a kind (plant, cost, path_constraint,\n"
-    "endpoint_constraint, transcription, solver) or a type name (e.g. control_effort).\n";
+    "endpoint_constraint, point_constraint, transcription, solver) or a type name (e.g.\n"
+    "control_effort).\n";
 
 extern "C" void onInterrupt(int) {
   if (dynopt::stopRequested().exchange(true)) {
@@ -170,12 +184,27 @@ int cmdRun(const std::vector<std::string>& args) {
   return out.exit_code;
 }
 
+/// `dynopt check MODEL.yaml`: strict read (no path fitting) and the model summary.
+int checkModel(const TaskArgs& t) {
+  if (!t.sets.empty() || t.check_derivatives)
+    throw InputError(t.file + " is a model file: --set and --check-derivatives apply to tasks");
+  dynopt::bodies::ModelLoadOptions lo;
+  lo.fit_paths = false;
+  const dynopt::bodies::ModelDescription model = dynopt::bodies::loadModelFile(t.file, lo);
+  std::cout << dynopt::bodies::modelSummary(model);
+  const std::string regions = dynopt::tasks::muscleRegionSummary(model);
+  if (!regions.empty()) std::cout << "  muscle regions: " << regions << "\n";
+  std::cout << "ok: " << t.file << " is a valid model file\n";
+  return kExitOk;
+}
+
 int cmdCheck(const std::vector<std::string>& args) {
   const TaskArgs t = parseTaskArgs(args, false);
   if (t.help) {
     std::cout << kCheckUsage;
     return kExitOk;
   }
+  if (dynopt::tasks::isModelFile(t.file)) return checkModel(t);
   dynopt::RegistrySet reg;
   dynopt::registerAll(reg);
   const dynopt::LoadedTask task = dynopt::loadTask(t.file, t.sets, reg);
@@ -279,13 +308,19 @@ int main(int argc, char** argv) {
     if (cmd == "run") return cmdRun(rest);
     if (cmd == "check") return cmdCheck(rest);
     if (cmd == "describe") return cmdDescribe(rest);
+    if (cmd == "import-osim") return dynopt::bodies::importOsimMain(argc, argv);
+    if (cmd == "simulate") {
+      installInterruptHandler();
+      return dynopt::tasks::simulateMain(rest);
+    }
     if (cmd == "sweep") {
       std::error_code ec;
       const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
       return dynopt::sweepMain(argc - 2, argv + 2, ec ? std::string(argv[0]) : self.string());
     }
     throw InputError("unknown command '" + cmd + "'" +
-                     dynopt::didYouMean(cmd, {"run", "check", "describe", "sweep"}) +
+                     dynopt::didYouMean(cmd, {"run", "check", "describe", "sweep", "simulate",
+                                              "import-osim"}) +
                      " (dynopt --help lists the commands)");
   } catch (const dynopt::ConfigError& e) {
     std::cerr << e.what() << "\n";

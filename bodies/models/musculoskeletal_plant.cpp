@@ -23,15 +23,6 @@ VariableInfo var(std::string name, std::string unit, double lo, double hi, doubl
   return v;
 }
 
-/// Seeds chunk c of the listed input indices into a Dual copy of w.
-void seedChunk(const double* w, int n, const std::vector<int>& idx, int c, Dual* wd) {
-  for (int i = 0; i < n; ++i) {
-    wd[i].value() = w[i];
-    wd[i].derivatives().setZero();
-  }
-  for (int k = 0; k < kChunk && c + k < static_cast<int>(idx.size()); ++k)
-    wd[idx[c + k]].derivatives()(k) = 1.0;
-}
 inline double der(const Dual& d, int k) { return d.derivatives().size() ? d.derivatives()(k) : 0.0; }
 }  // namespace
 

@@ -307,6 +307,48 @@ EndpointConstraint buildEndpointBounds(const EndpointBoundsConfig& c, const Goal
 }
 
 // ---------------------------------------------------------------------------------------------
+// Point constraints
+
+void PointBoundsConfig::validate(const ConfigChecker& c) const {
+  if (variable.empty() == output.empty())
+    c.fail(variable.empty() ? "variable" : "output",
+           variable.empty() ? "name the constrained quantity with 'variable' or 'output'"
+                            : "give either 'variable' or 'output', not both");
+  if (lower > upper)
+    c.fail("upper", "empty bounds " + checkBoundsText(lower, upper) + ": lower exceeds upper");
+  if (std::isinf(lower) && std::isinf(upper) && lower < 0 && upper > 0)
+    c.fail("lower", "give a finite lower and/or upper bound");
+}
+
+PointConstraint buildPointBounds(const PointBoundsConfig& c, const GoalContext& ctx) {
+  const Plant& plant = *ctx.plant;
+  std::vector<Quantity> q;
+  std::string label;
+  if (!c.output.empty()) {
+    const auto outs = plant.outputNames();
+    const int i = indexOf(outs, c.output);
+    if (i < 0)
+      ctx.fail("output", outs.empty() ? "this plant offers no outputs"
+                                      : "plant has no output '" + c.output + "'" +
+                                            didYouMean(c.output, outs));
+    q.push_back({QuantityKind::Output, i, c.output});
+    label = c.output;
+  } else {
+    q = matchQuantities(plant, c.variable, true, false);
+    requireMatch(q, c.variable, quantityNames(plant, true, false), "state, control or output",
+                 ctx, "variable");
+    label = c.variable;
+  }
+  PointConstraint pc;
+  pc.name = c.name.empty() ? "point_bounds:" + label + "@" + formatNumber(c.at) : c.name;
+  pc.tau = c.at;
+  pc.fn = quantityFunction(plant, q, pc.name);
+  pc.lower.assign(q.size(), c.lower);
+  pc.upper.assign(q.size(), c.upper);
+  return pc;
+}
+
+// ---------------------------------------------------------------------------------------------
 
 void registerGoals(RegistrySet& reg) {
   auto& costs = costRegistry(reg);
@@ -339,6 +381,12 @@ void registerGoals(RegistrySet& reg) {
                                  "lower <= q <= upper for a state, control, parameter or output "
                                  "at t0 or tf",
                                  buildEndpointBounds);
+
+  auto& points = pointConstraintRegistry(reg);
+  points.add<PointBoundsConfig>("bounds",
+                                "lower <= q <= upper at one normalised time tau (`at`) for a "
+                                "state, control or plant output q",
+                                buildPointBounds);
 }
 
 }  // namespace dynopt

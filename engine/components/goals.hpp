@@ -14,6 +14,8 @@
 ///  - `plant_output`: a named plant output, integrated or at t0 / tf.
 /// Path constraints: `bounds` (lower <= q <= upper at every mesh point).
 /// Endpoint constraints: `periodic` (x_to(tf) = sign x_from(t0) + offset), `endpoint_value`.
+/// Point constraints: `bounds` (lower <= q <= upper at one normalised time tau = `at`, e.g. the
+/// jaw fully open at half the cycle; collocation needs tau on its grid).
 #include <limits>
 #include <string>
 #include <vector>
@@ -247,7 +249,37 @@ struct EndpointBoundsConfig {
 EndpointConstraint buildPeriodic(const PeriodicConfig& c, const GoalContext& ctx);
 EndpointConstraint buildEndpointBounds(const EndpointBoundsConfig& c, const GoalContext& ctx);
 
-/// Registers the cost, path-constraint and endpoint-constraint types above.
+// ------------------------------------------------------------------------------------------
+// Point constraints
+
+/// `problem.point_constraints: [{type: bounds, variable|output: NAME, at: TAU, lower, upper}]`.
+struct PointBoundsConfig {
+  std::string name;
+  std::string variable;
+  std::string output;
+  double at = 0.5;
+  double lower = -kInf;
+  double upper = kInf;
+  template <class V>
+  void visit(V& v) {
+    v("name", name, "-", "label (empty = point_bounds:<variable or output>@<at>)");
+    v("variable", variable, "-",
+      "state, control or plant output name (a glob bounds every match); give this or 'output'");
+    v("output", output, "-", "name of a plant output (Plant::outputNames); give this or 'variable'");
+    v("at", at, "-",
+      "normalised time tau in [0, 1] of the instant t = t0 + tau (tf - t0) (collocation: must "
+      "be a grid point, e.g. 0.5 with an even number of intervals)",
+      {.min = 0.0, .max = 1.0});
+    v("lower", lower, "SI", "lower bound at that instant (-.inf = none)");
+    v("upper", upper, "SI", "upper bound at that instant (.inf = none); lower = upper for an "
+      "equality");
+  }
+  void validate(const ConfigChecker& c) const;
+  bool operator==(const PointBoundsConfig&) const = default;
+};
+PointConstraint buildPointBounds(const PointBoundsConfig& c, const GoalContext& ctx);
+
+/// Registers the cost, path-, endpoint- and point-constraint types above.
 void registerGoals(RegistrySet& reg);
 
 }  // namespace dynopt

@@ -24,6 +24,7 @@ void createTaskRegistries(RegistrySet& reg) {
   reg.registry<CostTerm, GoalContext>("cost");
   reg.registry<PathConstraint, GoalContext>("path_constraint");
   reg.registry<EndpointConstraint, GoalContext>("endpoint_constraint");
+  reg.registry<PointConstraint, GoalContext>("point_constraint");
   reg.registry<TranscriptionPtr, TranscriptionContext>("transcription");
   reg.registry<IpoptOptions, SolverContext>("solver");
 }
@@ -43,6 +44,10 @@ PathConstraintRegistry& pathConstraintRegistry(RegistrySet& reg) {
 EndpointConstraintRegistry& endpointConstraintRegistry(RegistrySet& reg) {
   createTaskRegistries(reg);
   return reg.registry<EndpointConstraint, GoalContext>("endpoint_constraint");
+}
+PointConstraintRegistry& pointConstraintRegistry(RegistrySet& reg) {
+  createTaskRegistries(reg);
+  return reg.registry<PointConstraint, GoalContext>("point_constraint");
 }
 TranscriptionRegistry& transcriptionRegistry(RegistrySet& reg) {
   createTaskRegistries(reg);

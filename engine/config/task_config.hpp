@@ -16,6 +16,7 @@
 ///   costs: [ { type: control_effort, weight: 1.0 } ]
 ///   path_constraints: []
 ///   endpoint_constraints: []
+///   point_constraints: [ { type: bounds, variable: x, at: 0.5, lower: 0.4 } ]  # at tau = 0.5
 /// transcription: { type: hermite_simpson, intervals: 50 }
 /// solver: { type: ipopt, hessian: exact, tolerance: 1.0e-8 }
 /// output: { dir: results/double_integrator, write_sto: true }
@@ -67,6 +68,7 @@ using PlantComponent = Component<PlantPtr, PlantContext>;
 using CostComponent = Component<CostTerm, GoalContext>;
 using PathConstraintComponent = Component<PathConstraint, GoalContext>;
 using EndpointConstraintComponent = Component<EndpointConstraint, GoalContext>;
+using PointConstraintComponent = Component<PointConstraint, GoalContext>;
 using TranscriptionComponent = Component<TranscriptionPtr, TranscriptionContext>;
 using SolverComponent = Component<IpoptOptions, SolverContext>;
 
@@ -74,16 +76,18 @@ using PlantRegistry = Registry<PlantPtr, PlantContext>;
 using CostRegistry = Registry<CostTerm, GoalContext>;
 using PathConstraintRegistry = Registry<PathConstraint, GoalContext>;
 using EndpointConstraintRegistry = Registry<EndpointConstraint, GoalContext>;
+using PointConstraintRegistry = Registry<PointConstraint, GoalContext>;
 using TranscriptionRegistry = Registry<TranscriptionPtr, TranscriptionContext>;
 using SolverRegistry = Registry<IpoptOptions, SolverContext>;
 
 /// Creates (once, in this order) the registries a task file uses: plant, cost,
-/// path_constraint, endpoint_constraint, transcription, solver.
+/// path_constraint, endpoint_constraint, point_constraint, transcription, solver.
 void createTaskRegistries(RegistrySet& reg);
 PlantRegistry& plantRegistry(RegistrySet& reg);
 CostRegistry& costRegistry(RegistrySet& reg);
 PathConstraintRegistry& pathConstraintRegistry(RegistrySet& reg);
 EndpointConstraintRegistry& endpointConstraintRegistry(RegistrySet& reg);
+PointConstraintRegistry& pointConstraintRegistry(RegistrySet& reg);
 TranscriptionRegistry& transcriptionRegistry(RegistrySet& reg);
 SolverRegistry& solverRegistry(RegistrySet& reg);
 
@@ -131,6 +135,7 @@ struct ProblemConfig {
   std::vector<CostComponent> costs;
   std::vector<PathConstraintComponent> path_constraints;
   std::vector<EndpointConstraintComponent> endpoint_constraints;
+  std::vector<PointConstraintComponent> point_constraints;
 
   template <class V>
   void visit(V& v) {
@@ -145,6 +150,9 @@ struct ProblemConfig {
       "constraints at every mesh point (dynopt describe path_constraint)");
     v("endpoint_constraints", endpoint_constraints, "-",
       "constraints on initial/final values (dynopt describe endpoint_constraint)");
+    v("point_constraints", point_constraints, "-",
+      "constraints at one normalised time tau in [0, 1] inside the motion (dynopt describe "
+      "point_constraint)");
   }
   bool operator==(const ProblemConfig&) const = default;
 };

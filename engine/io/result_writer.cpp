@@ -192,6 +192,12 @@ void writeResultFolder(const fs::path& dir_in, const Solution& s, const std::str
       writeFile(tmp / "solution.sto", tableText(fullTable(s.trajectory), true, s.name));
     writeFile(tmp / "iterations.csv", iterationsCsv(s.log));
     writeFile(tmp / "config.resolved.yaml", resolved_yaml);
+    for (const auto& [name, text] : opt.extra_files) {
+      const fs::path f(name);
+      if (name.empty() || f.has_parent_path() || f.is_absolute() || name == "." || name == "..")
+        throw InternalError("result folder: extra file name '" + name + "' is not a plain name");
+      writeFile(tmp / f, text);
+    }
     syncDir(tmp);
 
     if (::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, dir.c_str(), RENAME_NOREPLACE) == 0) {

@@ -12,6 +12,8 @@
 /// an existing folder is swapped out atomically (`RENAME_EXCHANGE`) and then deleted.
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "engine/io/solution.hpp"
 
@@ -20,6 +22,9 @@ namespace dynopt {
 struct ResultOptions {
   bool write_sto = true;
   bool force = false;  ///< replace an existing folder
+  /// Further files (name, text) written into the folder with the others (e.g. the ground
+  /// reaction forces of a simulation); names must be plain file names.
+  std::vector<std::pair<std::string, std::string>> extra_files;
 };
 
 /// Throws InputError if `dir` exists (and `force` is false) or is not a directory.

@@ -138,6 +138,19 @@ void Study::buildProblem(const RegistrySet& reg) {
     ends[i].name = names[i];
     b.addEndpointConstraint(std::move(ends[i]));
   }
+  std::vector<PointConstraint> points;
+  for (size_t i = 0; i < c.problem.point_constraints.size(); ++i) {
+    g.path = indexPath("problem.point_constraints", i);
+    points.push_back(reg.get<PointConstraint, GoalContext>().build(
+        c.problem.point_constraints[i], g, &m, g.path));
+  }
+  names.clear();
+  for (const auto& p : points) names.push_back(p.name);
+  uniquify(names);
+  for (size_t i = 0; i < points.size(); ++i) {
+    points[i].name = names[i];
+    b.addPointConstraint(std::move(points[i]));
+  }
   problem_ = located(m, "problem", [&] { return b.build(); });
 
   // solver options first: the transcription needs to know the Hessian mode
@@ -282,6 +295,12 @@ std::string Study::describe() const {
   os << "endpoint constraints (" << problem_.endpoint_constraints.size() << "):\n";
   for (const auto& p : problem_.endpoint_constraints)
     os << "  " << p.name << ": " << p.fn->numOutputs() << " row(s)\n";
+  if (!problem_.point_constraints.empty()) {
+    os << "point constraints (" << problem_.point_constraints.size() << "):\n";
+    for (const auto& p : problem_.point_constraints)
+      os << "  " << p.name << ": " << p.fn->numOutputs() << " row(s) at tau = "
+         << formatNumber(p.tau) << "\n";
+  }
   os << "initial guess: " << guess_source_ << "\n";
   os << "transcription: " << transcription_->layoutSummary();
   const std::string ls = transcription_->layoutSummary();

@@ -99,6 +99,27 @@ const json* lookup(const json& j, const std::string& path) {
   return cur;
 }
 
+/// A metric of a finished point: a dot path into its summary.json (`summary`), or
+/// `FILE:dot.path` into the JSON file FILE of the point folder (read once into `files`).
+const json* lookupMetric(const std::string& dir, const json& summary, const std::string& path,
+                         std::map<std::string, json>& files) {
+  const size_t colon = path.find(':');
+  if (colon == std::string::npos) return lookup(summary, path);
+  const std::string file = path.substr(0, colon);
+  auto it = files.find(file);
+  if (it == files.end()) {
+    json j;
+    try {
+      std::ifstream in(fs::path(dir) / file);
+      if (in) j = json::parse(in);
+    } catch (...) {
+      j = json();
+    }
+    it = files.emplace(file, std::move(j)).first;
+  }
+  return lookup(it->second, path.substr(colon + 1));
+}
+
 std::string pointName(const SweepConfig& cfg, const std::vector<int>& idx) {
   std::string s = "point";
   for (size_t a = 0; a < idx.size(); ++a) {
@@ -123,7 +144,7 @@ SweepConfig loadSweepConfig(const std::string& path, const std::vector<std::stri
     throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ":" +
                      std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
   }
-  checkKeys(path, root, "", {"task", "output", "jobs", "axes", "set", "metrics", "plots"});
+  checkKeys(path, root, "", {"task", "output", "jobs", "axes", "set", "metrics", "plots", "post"});
   if (!root["task"]) throw InputError(path + ": task: missing (the task file to sweep)");
   const fs::path base = fs::path(path).parent_path();
   cfg.task = scalar(path, root["task"], "task");
@@ -146,7 +167,7 @@ SweepConfig loadSweepConfig(const std::string& path, const std::vector<std::stri
   for (size_t i = 0; i < axes.size(); ++i) {
     const std::string p = "axes[" + std::to_string(i) + "]";
     const YAML::Node a = axes[i];
-    checkKeys(path, a, p, {"key", "values", "label"});
+    checkKeys(path, a, p, {"key", "values", "label", "transform"});
     if (!a["key"]) throw InputError(where(path, a, p) + "key: missing");
     SweepAxis ax;
     ax.key = scalar(path, a["key"], p + ".key");
@@ -156,6 +177,21 @@ SweepConfig loadSweepConfig(const std::string& path, const std::vector<std::stri
     for (size_t k = 0; k < vals.size(); ++k)
       ax.values.push_back(scalar(path, vals[k], p + ".values[" + std::to_string(k) + "]"));
     ax.label = a["label"] ? scalar(path, a["label"], p + ".label") : ax.key;
+    if (a["transform"]) {
+      const std::string t = scalar(path, a["transform"], p + ".transform");
+      if (t != "none" && t != "reciprocal")
+        throw InputError(where(path, a["transform"], p + ".transform") +
+                         "expected none or reciprocal");
+      ax.reciprocal = t == "reciprocal";
+      if (ax.reciprocal)
+        for (size_t k = 0; k < ax.values.size(); ++k) {
+          char* end = nullptr;
+          const double v = std::strtod(ax.values[k].c_str(), &end);
+          if (!end || *end || v == 0.0)
+            throw InputError(where(path, vals[k], p + ".values[" + std::to_string(k) + "]") +
+                             "a reciprocal axis needs non-zero numbers");
+        }
+    }
     cfg.axes.push_back(std::move(ax));
   }
   if (root["set"]) {
@@ -183,6 +219,20 @@ SweepConfig loadSweepConfig(const std::string& path, const std::vector<std::stri
       if (pl["mark_min"]) sp.mark_min = pl["mark_min"].as<bool>();
       cfg.plots.push_back(sp);
     }
+  }
+  if (root["post"]) {
+    const YAML::Node po = root["post"];
+    checkKeys(path, po, "post", {"command", "creates"});
+    if (!po["command"] || !po["command"].IsSequence() || po["command"].size() == 0)
+      throw InputError(where(path, po["command"] ? po["command"] : po, "post.command") +
+                       "expected a non-empty list (argv; {dynopt} and {dir} are substituted)");
+    for (size_t k = 0; k < po["command"].size(); ++k)
+      cfg.post.command.push_back(
+          scalar(path, po["command"][k], "post.command[" + std::to_string(k) + "]"));
+    if (!po["creates"])
+      throw InputError(where(path, po, "post") +
+                       "creates: missing (the file the command writes in the point folder)");
+    cfg.post.creates = scalar(path, po["creates"], "post.creates");
   }
   return cfg;
 }
@@ -216,8 +266,15 @@ namespace {
 pid_t launchPoint(const SweepConfig& cfg, const SweepPoint& p, const std::string& exe,
                   const std::string& warm) {
   std::vector<std::string> args = {exe, "run", cfg.task, "-o", p.dir};
-  for (size_t a = 0; a < cfg.axes.size(); ++a)
-    args.push_back("--set=" + cfg.axes[a].key + "=" + cfg.axes[a].values[p.index[a]]);
+  for (size_t a = 0; a < cfg.axes.size(); ++a) {
+    std::string v = cfg.axes[a].values[p.index[a]];
+    if (cfg.axes[a].reciprocal) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.17g", 1.0 / std::strtod(v.c_str(), nullptr));
+      v = buf;
+    }
+    args.push_back("--set=" + cfg.axes[a].key + "=" + v);
+  }
   for (const auto& s : cfg.set) args.push_back("--set=" + s);
   if (!warm.empty()) args.push_back("--set=problem.guess.result=" + warm);
   const std::string log = p.dir + ".log";
@@ -241,6 +298,41 @@ pid_t launchPoint(const SweepConfig& cfg, const SweepPoint& p, const std::string
   return pid;
 }
 
+/// True when the point has a post command to run (its `creates` file is missing).
+bool needsPost(const SweepConfig& cfg, const SweepPoint& p) {
+  return !cfg.post.empty() && !fs::exists(fs::path(p.dir) / cfg.post.creates);
+}
+
+pid_t launchPost(const SweepConfig& cfg, const SweepPoint& p, const std::string& exe) {
+  std::vector<std::string> args;
+  for (std::string a : cfg.post.command) {
+    for (const auto& [key, val] : {std::pair<std::string, std::string>{"{dynopt}", exe},
+                                   std::pair<std::string, std::string>{"{dir}", p.dir}})
+      for (size_t at = a.find(key); at != std::string::npos; at = a.find(key, at + val.size()))
+        a.replace(at, key.size(), val);
+    args.push_back(a);
+  }
+  const std::string log = p.dir + ".post.log";
+  const pid_t pid = fork();
+  if (pid < 0) throw InternalError("fork failed");
+  if (pid == 0) {
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    signal(SIGINT, SIG_IGN);
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      dup2(fd, 1);
+      dup2(fd, 2);
+      close(fd);
+    }
+    std::vector<char*> argv;
+    for (auto& s : args) argv.push_back(s.data());
+    argv.push_back(nullptr);
+    execvp(argv[0], argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
 std::string describePoint(const SweepConfig& cfg, const SweepPoint& p) {
   std::string s;
   for (size_t a = 0; a < cfg.axes.size(); ++a)
@@ -255,6 +347,7 @@ int runChains(const SweepConfig& cfg, const std::vector<std::vector<SweepPoint>>
   struct ChainState {
     size_t next = 0;
     pid_t running = 0;
+    bool posting = false;  // the running process is the post command of point `next`
     std::string last_converged;
   };
   std::vector<ChainState> st(chains.size());
@@ -262,17 +355,24 @@ int runChains(const SweepConfig& cfg, const std::vector<std::vector<SweepPoint>>
   int not_converged = 0;
   for (const auto& c : chains) total += c.size();
   // skip finished points, remembering the last converged one for warm starts
+  size_t already = 0;  // points with results from an earlier run (post-processed or not)
+  for (const auto& ch : chains)
+    for (const auto& p : ch) already += pointFinished(p.dir) ? 1 : 0;
   for (size_t c = 0; c < chains.size(); ++c) {
     while (st[c].next < chains[c].size()) {
       json j;
       if (!pointFinished(chains[c][st[c].next].dir, &j)) break;
       if (pointConverged(j)) st[c].last_converged = chains[c][st[c].next].dir;
+      if (needsPost(cfg, chains[c][st[c].next])) break;  // finished, post-processed below
       ++st[c].next;
       ++done;
     }
   }
-  if (done > 0)
-    std::fprintf(stderr, "sweep: %zu of %zu points already finished, resuming\n", done, total);
+  if (already > 0)
+    std::fprintf(stderr, "sweep: %zu of %zu points already finished, resuming\n", already, total);
+  if (already > done)
+    std::fprintf(stderr, "sweep: %zu finished points still need their post-processing\n",
+                 already - done);
   std::map<pid_t, size_t> owner;
   Stopwatch clock;
   while (done < total && !g_interrupted) {
@@ -280,11 +380,19 @@ int runChains(const SweepConfig& cfg, const std::vector<std::vector<SweepPoint>>
     for (size_t c = 0; c < chains.size() && static_cast<int>(owner.size()) < jobs; ++c) {
       if (st[c].running || st[c].next >= chains[c].size()) continue;
       const SweepPoint& p = chains[c][st[c].next];
+      if (pointFinished(p.dir) && needsPost(cfg, p)) {
+        // a finished point (this run or an earlier one) that still lacks its post-processing
+        st[c].posting = true;
+        st[c].running = launchPost(cfg, p, exe);
+        owner[st[c].running] = c;
+        continue;
+      }
       // a stale folder of an interrupted point is moved away so the rerun can write it
       if (fs::exists(p.dir)) {
         std::error_code ec;
         fs::remove_all(p.dir, ec);
       }
+      st[c].posting = false;
       st[c].running = launchPoint(cfg, p, exe, st[c].last_converged);
       owner[st[c].running] = c;
     }
@@ -300,6 +408,19 @@ int runChains(const SweepConfig& cfg, const std::vector<std::vector<SweepPoint>>
     owner.erase(it);
     st[c].running = 0;
     const SweepPoint& p = chains[c][st[c].next];
+    if (st[c].posting) {
+      st[c].posting = false;
+      if (g_interrupted) break;
+      const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      if (code != 0 || needsPost(cfg, p))
+        std::fprintf(stderr, "sweep: post-processing of %s failed (exit %d, see %s.post.log)\n",
+                     p.dir.c_str(), code, p.dir.c_str());
+      json jp;
+      if (pointFinished(p.dir, &jp) && pointConverged(jp)) st[c].last_converged = p.dir;
+      st[c].next++;
+      ++done;
+      continue;
+    }
     json j;
     const bool fin = pointFinished(p.dir, &j);
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
@@ -326,9 +447,13 @@ int runChains(const SweepConfig& cfg, const std::vector<std::vector<SweepPoint>>
       json f = {{"status", "failed"}, {"converged", false}, {"exit_code", code}};
       std::ofstream(fs::path(p.dir) / "summary.json") << f.dump(2) << "\n";
     }
-    st[c].next++;
     std::fprintf(stderr, "sweep: [%zu/%zu] %s: %s (%.1f s elapsed)\n", done, total,
                  describePoint(cfg, p).c_str(), what.c_str(), clock.seconds());
+    if (fin && needsPost(cfg, p)) {
+      --done;  // counted when its post-processing ends (launched in the next round)
+      continue;
+    }
+    st[c].next++;
   }
   if (g_interrupted) {
     for (const auto& [pid, c] : owner) kill(pid, SIGTERM);
@@ -450,9 +575,10 @@ void writeSweepTable(const SweepConfig& cfg) {
       }
       json j;
       const bool fin = pointFinished(p.dir, &j);
+      std::map<std::string, json> files;
       row["result"] = p.dir;
       for (size_t k = 0; k < cols.size(); ++k) {
-        const json* v = fin ? lookup(j, cols[k]) : nullptr;
+        const json* v = fin ? lookupMetric(p.dir, j, cols[k], files) : nullptr;
         if (!fin && cols[k] == "status") {
           row["status"] = "pending";
           csv << "pending";
@@ -492,14 +618,17 @@ void writeSweepTable(const SweepConfig& cfg) {
       for (const auto& p : chain) {
         json j;
         double y = std::nan("");
+        std::map<std::string, json> files;
         if (pointFinished(p.dir, &j) && pointConverged(j))
-          if (const json* v = lookup(j, plot.y); v && v->is_number()) y = v->get<double>();
+          if (const json* v = lookupMetric(p.dir, j, plot.y, files); v && v->is_number())
+            y = v->get<double>();
         pts.emplace_back(toNumber(cfg.axes[0].values[p.index[0]]), y);
       }
       lines.emplace_back(name.empty() ? plot.y : name, pts);
     }
     std::string fname = plot.y;
     std::replace(fname.begin(), fname.end(), '.', '_');
+    std::replace(fname.begin(), fname.end(), ':', '-');
     writeSvg((out / (fname + ".svg")).string(), plot.label, cfg.axes[0].label, plot.label, lines,
              plot.mark_min);
   }

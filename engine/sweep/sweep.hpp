@@ -14,6 +14,14 @@
 /// Outputs in the sweep folder: `table.csv`, `table.json` and one SVG plot per requested metric
 /// (metric against the chain axis, one line per combination of the other axes, the minimum of
 /// each line marked).
+///
+/// **Post-processing and metric files.** An optional `post` command runs in each point once its
+/// run has finished (before the chain moves on), e.g. `post: {command: ["{dynopt}", "speech",
+/// "metrics", "{dir}"], creates: speech_metrics.json}` (`{dynopt}` = the dynopt executable,
+/// `{dir}` = the point's result folder). It is skipped when the point folder already holds the
+/// `creates` file, so a resumed sweep post-processes only the points that lack it. A metric or
+/// plot path is a dot path into the point's summary.json, or `FILE:dot.path` into another JSON
+/// file of the point folder (e.g. `speech_metrics.json:energy.per_cycle_J`).
 #include <string>
 #include <vector>
 
@@ -23,12 +31,22 @@ struct SweepAxis {
   std::string key;                  ///< config key path, e.g. speech.frequency
   std::vector<std::string> values;  ///< as written in YAML (passed to --set verbatim)
   std::string label;                ///< axis label for tables and plots
+  /// What is passed to --set: the value itself, or its reciprocal (sweep a frequency f while
+  /// setting a duration 1/f, e.g. problem.time.final).
+  bool reciprocal = false;
 };
 
 struct SweepPlot {
-  std::string y;      ///< summary.json path (dot-separated), e.g. metrics.energy_per_cycle
+  std::string y;      ///< summary.json path (dot-separated), or FILE:path (another JSON file)
   std::string label;  ///< y-axis label
   bool mark_min = true;
+};
+
+/// Command run in every finished point (see the file comment).
+struct SweepPost {
+  std::vector<std::string> command;  ///< argv; "{dynopt}" and "{dir}" are substituted
+  std::string creates;               ///< file (relative to the point folder) the command writes
+  bool empty() const { return command.empty(); }
 };
 
 struct SweepConfig {
@@ -38,8 +56,9 @@ struct SweepConfig {
   int jobs = 0;           ///< parallel processes; 0 = number of cores
   std::vector<SweepAxis> axes;
   std::vector<std::string> set;      ///< extra "key=value" overrides for every point
-  std::vector<std::string> metrics;  ///< extra summary.json paths tabulated per point
+  std::vector<std::string> metrics;  ///< extra summary.json paths (or FILE:path) per point
   std::vector<SweepPlot> plots;
+  SweepPost post;                    ///< optional per-point post-processing
 };
 
 /// Reads a sweep file strictly (unknown keys, wrong types, empty axes -> InputError with

@@ -2,12 +2,14 @@
 
 #include "engine/components/register_engine.hpp"
 #include "tasks/examples/register_examples.hpp"
+#include "tasks/musculoskeletal/register_musculoskeletal.hpp"
 
 namespace dynopt {
 
 void registerAll(RegistrySet& reg) {
   registerEngine(reg);
   tasks::registerExamples(reg);
+  tasks::registerMusculoskeletal(reg);
 }
 
 }  // namespace dynopt

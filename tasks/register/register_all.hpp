@@ -6,7 +6,7 @@ namespace dynopt {
 
 class RegistrySet;
 
-/// Registers the engine components and the example plants (later: bodies, tasks, speech).
+/// Registers the engine components, the example plants and the musculoskeletal plant.
 void registerAll(RegistrySet& reg);
 
 }  // namespace dynopt

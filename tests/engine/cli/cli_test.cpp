@@ -423,10 +423,13 @@ TEST(Cli, CheckAcceptsEveryShippedConfig) {
   for (const auto& e : fs::recursive_directory_iterator(fs::path(DYNOPT_SOURCE_DIR) / "configs")) {
     if (!e.is_regular_file() || e.path().extension() != ".yaml") continue;
     if (e.path().string().find("/fragments/") != std::string::npos) continue;  // include-only
-    if (e.path().string().find("/models/") != std::string::npos) continue;  // model files
     ++n;
     const Result r = box.run("check '" + e.path().string() + "'");
     EXPECT_EQ(r.code, 0) << e.path() << "\n" << r.err;
+    if (e.path().string().find("/models/") != std::string::npos) {  // model files: a summary
+      EXPECT_NE(r.out.find("is a valid model file"), std::string::npos) << r.out;
+      continue;
+    }
     EXPECT_NE(r.out.find("NLP: "), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("states ("), std::string::npos) << r.out;
   }

@@ -1,0 +1,70 @@
+/// \file register_musculoskeletal.cpp
+#include "tasks/musculoskeletal/register_musculoskeletal.hpp"
+
+#include <filesystem>
+
+#include "engine/config/registry.hpp"
+#include "engine/config/task_config.hpp"
+#include "engine/core/names.hpp"
+#include "tasks/musculoskeletal/musculoskeletal_setup.hpp"
+
+namespace dynopt::tasks {
+
+void MusculoskeletalPlantConfig::validate(const ConfigChecker& c) const {
+  if (!metabolic_model.empty() && metabolic_model != "bhargava2004" &&
+      metabolic_model != "umberger2003")
+    c.fail("metabolic_model", "unknown model '" + metabolic_model + "'" +
+                                  didYouMean(metabolic_model, {"bhargava2004", "umberger2003"}) +
+                                  "; expected bhargava2004, umberger2003 or \"\" (the model's)");
+  for (size_t k = 0; k < reserve_coordinates.size(); ++k)
+    if (reserve_coordinates[k].empty())
+      c.fail("reserve_coordinates[" + std::to_string(k) + "]", "must not be empty");
+  if (c.given("acceleration_bound") && !implicit_multibody)
+    c.fail("acceleration_bound", "is only used with implicit_multibody: true");
+}
+
+bodies::MusculoskeletalPlantOptions MusculoskeletalPlantConfig::options() const {
+  bodies::MusculoskeletalPlantOptions o;
+  o.reserve_coordinates = reserve_coordinates;
+  o.reserve_optimal_force = reserve_optimal_force;
+  o.reserve_bound = reserve_bound;
+  o.min_excitation = min_excitation;
+  o.metabolic_model = metabolic_model;
+  o.implicit_multibody = implicit_multibody;
+  o.acceleration_bound = acceleration_bound;
+  return o;
+}
+
+PlantPtr buildMusculoskeletalPlant(const MusculoskeletalPlantConfig& c, const PlantContext& ctx) {
+  namespace fs = std::filesystem;
+  fs::path file(c.model.path);
+  if (file.is_relative()) file = ctx.base_dir / file;
+  std::error_code ec;
+  if (!fs::exists(file, ec))
+    ctx.fail("model", "model file '" + file.string() + "' does not exist");
+  if (!fs::is_regular_file(file, ec))
+    ctx.fail("model", "'" + file.string() + "' is not a model file");
+  MusculoskeletalSetup s = loadMusculoskeletalSetup(file.string(), c.options());
+  // every reserve glob must name at least one coordinate
+  const auto names = s.skeleton.coordinateNames();
+  for (size_t k = 0; k < c.reserve_coordinates.size(); ++k) {
+    bool any = false;
+    for (const auto& n : names) any = any || globMatch(c.reserve_coordinates[k], n);
+    if (!any)
+      ctx.fail("reserve_coordinates[" + std::to_string(k) + "]",
+               "no coordinate matches '" + c.reserve_coordinates[k] + "'" +
+                   didYouMean(c.reserve_coordinates[k], names));
+  }
+  return s.plant;
+}
+
+void registerMusculoskeletal(RegistrySet& reg) {
+  plantRegistry(reg).add<MusculoskeletalPlantConfig>(
+      "musculoskeletal",
+      "skeleton + Hill muscles (elastic tendons) + ground contacts from a model YAML file: states "
+      "q/ v/ a/ ft/, controls e/ and tau/ reserves; outputs com, grf, markers, muscle forces, "
+      "metabolic rates",
+      buildMusculoskeletalPlant);
+}
+
+}  // namespace dynopt::tasks

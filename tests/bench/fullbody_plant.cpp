@@ -1,0 +1,172 @@
+/// \file fullbody_plant.cpp
+/// Benchmark of the full-body musculoskeletal plant (configs/models/fullbody_23dof_54mus.yaml:
+/// 23 coordinates, 54 muscles, 10 contacts, reserves on every coordinate; 154 states,
+/// 77 controls) at one collocation node (plain main, prints medians and minima over repeats):
+///  - the dynamics xdot = f(w) (targets: <= 20 us) and its sparse Jacobian (<= 500 us);
+///  - the metabolic_rate output (Bhargava 2004, summed over the muscles) and its Jacobian;
+///  - for orientation, parts of the dynamics: the 54 path surrogates (length and gradient, in
+///    double and in Dual) and the skeleton's forward dynamics alone.
+/// The nodes are standing-like states (default pose lowered 1 mm into the ground, small
+/// velocities, varied activations and excitations, tendon forces near equilibrium); each sample
+/// times a fixed number of evaluations cycling through `kStates` nodes. Usage:
+/// `bench_fullbody_plant [MODEL.yaml]` (default: the shipped full-body model).
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <random>
+#include <vector>
+
+#include "bodies/skeleton/skeleton_algorithms.hpp"
+#include "tasks/musculoskeletal/musculoskeletal_setup.hpp"
+#include "tasks/musculoskeletal/static_equilibrium.hpp"
+
+namespace {
+
+using namespace dynopt;
+using namespace dynopt::tasks;
+
+constexpr int kStates = 16;
+constexpr int kRepeats = 15;
+
+volatile double g_sink = 0.0;
+
+struct Timing {
+  double median = 0.0, min = 0.0;  ///< microseconds per call
+};
+
+template <class F>
+Timing time(int calls, F&& body) {
+  std::vector<double> samples;
+  for (int r = 0; r < kRepeats; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < calls; ++i) body(i % kStates);
+    const auto t1 = std::chrono::steady_clock::now();
+    samples.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count() / calls);
+  }
+  std::sort(samples.begin(), samples.end());
+  return {samples[kRepeats / 2], samples.front()};
+}
+
+void report(const char* what, const Timing& t, double target) {
+  if (target > 0)
+    std::printf("%-44s median %9.2f us   min %9.2f us   (target <= %.0f us: %s)\n", what,
+                t.median, t.min, target, t.median <= target ? "met" : "NOT met");
+  else
+    std::printf("%-44s median %9.2f us   min %9.2f us\n", what, t.median, t.min);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // the model: argv[1], else configs/models/ of the source tree this file is in
+  const std::filesystem::path file =
+      argc > 1 ? std::filesystem::path(argv[1])
+               : std::filesystem::path(__FILE__).parent_path().parent_path().parent_path() /
+                     "configs/models/fullbody_23dof_54mus.yaml";
+  if (!std::filesystem::exists(file)) {
+    std::printf("bench_fullbody_plant: %s is absent; nothing to measure\n", file.c_str());
+    return 0;
+  }
+  bodies::MusculoskeletalPlantOptions o;
+  o.reserve_coordinates = {"*"};
+  o.reserve_optimal_force = 50.0;
+  o.min_excitation = 0.01;
+  const MusculoskeletalSetup s = loadMusculoskeletalSetup(file.string(), o);
+  const auto& p = *s.plant;
+  const int nq = p.numCoordinates(), nm = p.numMuscles();
+  const auto pl = p.pointLayout();
+
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  const Eigen::VectorXd q0 = lowerOntoGround(s, s.skeleton.defaultCoordinates(), 1e-3);
+  std::vector<std::vector<double>> nodes;
+  for (int k = 0; k < kStates; ++k) {
+    Eigen::VectorXd q = q0;
+    for (int j = 6; j < nq; ++j) q[j] += 0.02 * U(rng);  // joints only: feet stay on the ground
+    Eigen::VectorXd act(nm);
+    for (int m = 0; m < nm; ++m) act[m] = 0.05 + 0.4 * (0.5 + 0.5 * U(rng));
+    const Eigen::VectorXd x = restingState(s, q, act);
+    std::vector<double> w(pl.size(), 0.0);
+    w[0] = 0.01 * k;
+    for (int i = 0; i < pl.nx; ++i) w[pl.x(i)] = x[i];
+    for (int j = 0; j < nq; ++j) w[pl.x(nq + j)] = 0.1 * U(rng);
+    for (int m = 0; m < nm; ++m) w[pl.x(2 * nq + nm + m)] *= 1.0 + 0.05 * U(rng);
+    for (int m = 0; m < nm; ++m) w[pl.u(m)] = 0.05 + 0.5 * (0.5 + 0.5 * U(rng));
+    for (int j = nm; j < pl.nu; ++j) w[pl.u(j)] = 0.02 * U(rng);
+    nodes.push_back(std::move(w));
+  }
+
+  std::printf("bench_fullbody_plant: %s\n", p.summary().c_str());
+  std::printf("  %d states, %d controls, point input %d; %d samples of %d nodes\n", pl.nx, pl.nu,
+              pl.size(), kRepeats, kStates);
+
+  const PointFunctionPtr f = p.dynamics();
+  auto fws = f->createWorkspace();
+  std::vector<double> y(f->numOutputs()), jac(f->jacobianSparsity().size());
+  std::printf("  dynamics Jacobian: %zu structural non-zeros\n", jac.size());
+  report("dynamics f(w)", time(2000, [&](int k) {
+           f->eval(fws.get(), nodes[k].data(), y.data());
+           g_sink = g_sink + y[pl.nx - 1];
+         }), 20.0);
+  report("dynamics f(w) + Jacobian", time(200, [&](int k) {
+           f->evalJacobian(fws.get(), nodes[k].data(), y.data(), jac.data());
+           g_sink = g_sink + jac[jac.size() / 2];
+         }), 500.0);
+
+  const PointFunctionPtr met = p.outputs({"metabolic_rate"});
+  auto mws = met->createWorkspace();
+  double e = 0.0;
+  std::vector<double> mj(met->jacobianSparsity().size());
+  std::printf("  metabolic_rate Jacobian: %zu structural non-zeros\n", mj.size());
+  report("metabolic_rate", time(2000, [&](int k) {
+           met->eval(mws.get(), nodes[k].data(), &e);
+           g_sink = g_sink + e;
+         }), 0.0);
+  report("metabolic_rate + Jacobian", time(500, [&](int k) {
+           met->evalJacobian(mws.get(), nodes[k].data(), &e, mj.data());
+           g_sink = g_sink + mj[0];
+         }), 0.0);
+
+  std::printf("  parts:\n");
+  int terms = 0;
+  for (const auto& sp : s.model.path_surrogates) terms += static_cast<int>(sp.coefficients.size());
+  std::printf("  path surrogates: %d muscles, %d polynomial terms in all\n", nm, terms);
+  double qs[16], g[16];
+  Dual qd[16], gd[16];
+  report("  path surrogates, L and dL/dq (double)", time(2000, [&](int k) {
+           double acc = 0.0, L = 0.0;
+           for (int m = 0; m < nm; ++m) {
+             const auto& sp = s.paths[m]->spannedCoordinates();
+             for (size_t j = 0; j < sp.size(); ++j) qs[j] = nodes[k][pl.x(sp[j])];
+             s.paths[m]->lengthAndGradient(qs, L, g);
+             acc += L + g[0];
+           }
+           g_sink = g_sink + acc;
+         }), 0.0);
+  report("  path surrogates, L and dL/dq (Dual, 1 chunk)", time(500, [&](int k) {
+           double acc = 0.0;
+           Dual L;
+           for (int m = 0; m < nm; ++m) {
+             const auto& sp = s.paths[m]->spannedCoordinates();
+             for (size_t j = 0; j < sp.size(); ++j) {
+               qd[j] = Dual(nodes[k][pl.x(sp[j])]);
+               qd[j].derivatives().setZero();
+               if (j < static_cast<size_t>(kChunk)) qd[j].derivatives()(j) = 1.0;
+             }
+             s.paths[m]->lengthAndGradient(qd, L, gd);
+             acc += L.value() + gd[0].derivatives()(0);
+           }
+           g_sink = g_sink + acc;
+         }), 0.0);
+  bodies::SkeletonWorkspace<double> sw(s.skeleton);
+  Eigen::VectorXd qv(nq), vv(nq), tau = Eigen::VectorXd::Zero(nq), qdd(nq);
+  report("  skeleton forward dynamics (RNEA + CRBA + LDL)", time(2000, [&](int k) {
+           for (int j = 0; j < nq; ++j) qv[j] = nodes[k][pl.x(j)], vv[j] = nodes[k][pl.x(nq + j)];
+           bodies::forwardDynamics(s.skeleton, sw, bodies::InVector<double>(qv),
+                                   bodies::InVector<double>(vv), bodies::InVector<double>(tau),
+                                   bodies::OutVector<double>(qdd));
+           g_sink = g_sink + qdd[0];
+         }), 0.0);
+  return 0;
+}

@@ -1,0 +1,532 @@
+// The musculoskeletal plant type on the shipped planar and full-body models: task files build
+// it (errors at their key), the full-body dynamics Jacobian against finite differences at a
+// standing-like state, the static standing equilibrium on the ten foot contacts (vertical ground
+// force = body weight), and the `dynopt check MODEL`, `simulate` and `import-osim` commands.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <sstream>
+
+#include "engine/config/config_loader.hpp"
+#include "engine/config/registry.hpp"
+#include "engine/config/task_config.hpp"
+#include "engine/function/derivative_check.hpp"
+#include "engine/io/table_io.hpp"
+#include "engine/study/study.hpp"
+#include "tasks/musculoskeletal/musculoskeletal_setup.hpp"
+#include "tasks/musculoskeletal/register_musculoskeletal.hpp"
+#include "tasks/musculoskeletal/simulate.hpp"
+#include "tasks/musculoskeletal/static_equilibrium.hpp"
+#include "tasks/register/register_all.hpp"
+
+using namespace dynopt;
+using namespace dynopt::tasks;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kModels = fs::path(DYNOPT_SOURCE_DIR) / "configs" / "models";
+const fs::path kFull = kModels / "fullbody_23dof_54mus.yaml";
+const fs::path kPlanar = kModels / "planar_10dof_18mus.yaml";
+
+#define REQUIRE_MODEL(path)                                                      \
+  if (!fs::exists(path)) GTEST_SKIP() << "model file " << (path) << " is absent (skipped)"
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    std::string t = (fs::temp_directory_path() / "dynopt_ms_XXXXXX").string();
+    path = mkdtemp(t.data());
+  }
+  ~TempDir() {
+    std::error_code ec;
+    if (!::testing::Test::HasFailure()) fs::remove_all(path, ec);
+  }
+};
+
+struct CliRun {
+  int code = -1;
+  std::string out, err;
+};
+/// Runs `dynopt ARGS` in `dir`.
+CliRun runDynopt(const fs::path& dir, const std::string& args) {
+  const std::string cmd = "cd '" + dir.string() + "' && '" + std::string(DYNOPT_BINARY) + "' " +
+                          args + " >_out.txt 2>_err.txt";
+  const int st = std::system(cmd.c_str());
+  CliRun r;
+  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  r.out = slurp(dir / "_out.txt");
+  r.err = slurp(dir / "_err.txt");
+  return r;
+}
+
+/// Setups are loaded once per model and option set (the YAML parse and hash checks take a
+/// moment for the full body).
+const MusculoskeletalSetup& setupOf(const fs::path& file, const std::string& reserves = "",
+                                    double reserve_force = 1.0, double reserve_bound = 1.0,
+                                    double min_excitation = 0.0) {
+  static std::map<std::string, MusculoskeletalSetup> cache;
+  const std::string key = file.string() + "|" + reserves + "|" + std::to_string(reserve_force) +
+                          "|" + std::to_string(reserve_bound) + "|" + std::to_string(min_excitation);
+  auto it = cache.find(key);
+  if (it == cache.end()) {
+    bodies::MusculoskeletalPlantOptions o;
+    if (!reserves.empty()) o.reserve_coordinates = {reserves};
+    o.reserve_optimal_force = reserve_force;
+    o.reserve_bound = reserve_bound;
+    o.min_excitation = min_excitation;
+    it = cache.emplace(key, loadMusculoskeletalSetup(file.string(), o)).first;
+  }
+  return it->second;
+}
+
+/// Jacobian check against the 4th-order central stencil
+/// f' = (-f(x+2h) + 8 f(x+h) - 8 f(x-h) + f(x-2h)) / 12h, error |a - f| / max(1, |f|) as in
+/// checkPointFunction, taking for each entry the best of several steps h (times max(1, |w_j|)).
+/// One step cannot suit every entry here: the stiff contacts (k ~ 5e6 N/m^1.5 at 1 mm) need
+/// h <~ 1e-5 for the truncation error, while the light toes (I ~ 2e-4 kg m^2, accelerations of
+/// 1e4 rad/s^2 from cancelling terms) make the round-off of small h ~ 1e-4 absolute. A wrong
+/// analytic entry matches no step. Also counts structurally missing entries.
+DerivativeReport checkJacobian4(const PointFunction& f, const std::vector<double>& w0,
+                                const std::vector<double>& steps = {1e-3, 1e-4, 1e-5, 1e-6}) {
+  DerivativeReport r;
+  const int n = f.numInputs(), m = f.numOutputs();
+  auto ws = f.createWorkspace();
+  std::vector<double> y(m), jac(f.jacobianSparsity().size());
+  f.evalJacobian(ws.get(), w0.data(), y.data(), jac.data());
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(m, n);
+  Eigen::MatrixXi declared = Eigen::MatrixXi::Zero(m, n);
+  for (size_t s = 0; s < jac.size(); ++s) {
+    const auto [i, j] = f.jacobianSparsity()[s];
+    J(i, j) += jac[s];
+    declared(i, j) = 1;
+  }
+  std::vector<double> w = w0;
+  std::vector<std::vector<double>> yk(4, std::vector<double>(m));
+  const double off[4] = {2, 1, -1, -2};
+  std::vector<double> best(m), best_fd(m);
+  for (int j = 0; j < n; ++j) {
+    std::fill(best.begin(), best.end(), 1e300);
+    for (double step : steps) {
+      const double h = step * std::max(1.0, std::abs(w0[j]));
+      for (int k = 0; k < 4; ++k) {
+        w[j] = w0[j] + off[k] * h;
+        f.eval(ws.get(), w.data(), yk[k].data());
+      }
+      w[j] = w0[j];
+      for (int i = 0; i < m; ++i) {
+        const double fd = (-yk[0][i] + 8 * yk[1][i] - 8 * yk[2][i] + yk[3][i]) / (12 * h);
+        const double e = std::abs(J(i, j) - fd) / std::max(1.0, std::abs(fd));
+        if (e < best[i]) best[i] = e, best_fd[i] = fd;
+      }
+    }
+    for (int i = 0; i < m; ++i) {
+      if (!declared(i, j)) {
+        if (best[i] > 1e-6) ++r.missing;  // no step gives ~0 where nothing was declared
+        continue;
+      }
+      ++r.checked;
+      if (best[i] > r.max_error) {
+        r.max_error = best[i];
+        r.worst = "d" + std::to_string(i) + "/dw" + std::to_string(j) + ": analytic " +
+                  std::to_string(J(i, j)) + " vs FD " + std::to_string(best_fd[i]);
+      }
+    }
+  }
+  return r;
+}
+
+/// A standing-like point input: default pose lowered onto the ground (1 mm penetration), small
+/// velocities, moderate activations, tendon forces at equilibrium, excitations and reserves set.
+std::vector<double> standingPoint(const MusculoskeletalSetup& s, unsigned seed) {
+  const auto& p = *s.plant;
+  const int nq = p.numCoordinates(), nm = p.numMuscles();
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  const Eigen::VectorXd q = lowerOntoGround(s, s.skeleton.defaultCoordinates(), 1e-3);
+  Eigen::VectorXd act(nm);
+  for (int m = 0; m < nm; ++m) act[m] = 0.2 + 0.1 * U(rng);
+  const Eigen::VectorXd x = restingState(s, q, act);
+  const auto pl = p.pointLayout();
+  std::vector<double> w(pl.size(), 0.0);
+  w[0] = 0.3;
+  for (int i = 0; i < pl.nx; ++i) w[pl.x(i)] = x[i];
+  for (int j = 0; j < nq; ++j) w[pl.x(nq + j)] = 0.05 * U(rng);  // slow motion, feet sliding
+  for (int m = 0; m < nm; ++m) w[pl.x(2 * nq + nm + m)] *= 1.0 + 0.05 * U(rng);  // off equilibrium
+  for (int m = 0; m < nm; ++m) w[pl.u(m)] = 0.3 + 0.2 * U(rng);
+  for (int j = nm; j < pl.nu; ++j) w[pl.u(j)] = 0.02 * U(rng);  // reserves: about 1 N m
+  return w;
+}
+
+class MusculoskeletalTask : public ::testing::Test {
+ protected:
+  void SetUp() override { registerAll(reg); }
+  LoadedTask task(const std::string& text, const fs::path& file) {
+    std::ofstream(file) << text;
+    return loadTask(file, {}, reg);
+  }
+  RegistrySet reg;
+};
+
+std::string taskText(const std::string& model, const std::string& plant_extra = "",
+                     const std::string& problem_extra = "") {
+  return "name: ms\n"
+         "plant:\n"
+         "  type: musculoskeletal\n"
+         "  model: " + model + "\n" + plant_extra +
+         "problem:\n"
+         "  time: { initial: 0.0, final: 0.2 }\n"
+         "  costs: [ { type: control_effort, controls: \"e/*\" } ]\n" + problem_extra +
+         "transcription: { type: trapezoidal, intervals: 4 }\n"
+         "solver: { type: ipopt, hessian: limited_memory }\n";
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Plant type and task files
+
+TEST(MusculoskeletalModels, BothModelFilesBuildPlants) {
+  REQUIRE_MODEL(kPlanar);
+  REQUIRE_MODEL(kFull);
+  const auto& planar = setupOf(kPlanar);
+  EXPECT_EQ(planar.plant->numCoordinates(), 10);
+  EXPECT_EQ(planar.plant->numMuscles(), 18);
+  EXPECT_EQ(planar.plant->numContacts(), 10);
+  EXPECT_EQ(planar.fit.fitted, 0) << "the shipped planar model's surrogates are stale";
+  const auto& full = setupOf(kFull);
+  EXPECT_EQ(full.plant->numCoordinates(), 23);
+  EXPECT_EQ(full.plant->numMuscles(), 54);
+  EXPECT_EQ(full.plant->numContacts(), 10);
+  EXPECT_EQ(full.fit.fitted, 0) << "the shipped full-body model's surrogates are stale";
+  EXPECT_NEAR(full.plant->totalMass(), 75.1646, 1e-3);
+  EXPECT_EQ(full.plant->numStates(), 2 * 23 + 2 * 54);
+  EXPECT_EQ(muscleRegionSummary(full.model), "24 right leg, 24 left leg, 6 trunk");
+  // the isometric resting state is an equilibrium of the tendons: dft/dt = 0 at rest
+  const Eigen::VectorXd x = restingState(full, full.skeleton.defaultCoordinates(),
+                                         Eigen::VectorXd::Constant(54, 0.1));
+  const auto pl = full.plant->pointLayout();
+  std::vector<double> w(pl.size(), 0.1), y(pl.nx);
+  w[0] = 0.0;
+  for (int i = 0; i < pl.nx; ++i) w[pl.x(i)] = x[i];
+  auto ws = full.plant->dynamics()->createWorkspace();
+  full.plant->dynamics()->eval(ws.get(), w.data(), y.data());
+  for (int m = 0; m < 54; ++m) EXPECT_NEAR(y[2 * 23 + 54 + m], 0.0, 1e-6) << m;
+}
+
+TEST_F(MusculoskeletalTask, TaskFileBuildsThePlantRelativeToItself) {
+  REQUIRE_MODEL(kPlanar);
+  TempDir d;
+  // the model path is relative to the task file, not to the current directory
+  const std::string rel = fs::relative(kPlanar, d.path).string();
+  const LoadedTask t = task(taskText(rel, "  reserve_coordinates: [\"pelvis_*\"]\n"
+                                          "  reserve_optimal_force: 50\n"
+                                          "  min_excitation: 0.01\n",
+                                     "  point_constraints:\n"
+                                     "    - { type: bounds, output: com/y, at: 0.5, lower: 0.8 }\n"),
+                            d.path / "task.yaml");
+  Study s(t, reg, [](const std::string&) {});
+  EXPECT_EQ(s.plant().numControls(), 18 + 3);  // excitations + pelvis_tilt, _tx, _ty reserves
+  EXPECT_EQ(s.plant().controls()[18].name, "tau/pelvis_tilt");
+  EXPECT_EQ(s.plant().controls()[0].bounds.lower, 0.01);
+  ASSERT_EQ(s.problem().point_constraints.size(), 1u);
+  EXPECT_NE(s.describe().find("point constraints (1)"), std::string::npos);
+  EXPECT_NE(s.describe().find("musculoskeletal plant: 10 coordinates, 18 muscles, 10 contacts, 3 "
+                              "reserve actuators"),
+            std::string::npos)
+      << s.describe();
+}
+
+TEST_F(MusculoskeletalTask, BadInputFailsAtTheKey) {
+  REQUIRE_MODEL(kPlanar);
+  TempDir d;
+  const auto error = [&](const std::string& text) {
+    try {
+      Study s(task(text, d.path / "task.yaml"), reg, [](const std::string&) {});
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    } catch (const std::exception& e) {
+      return std::string("WRONG EXCEPTION: ") + e.what();
+    }
+    return std::string();
+  };
+  const std::string file = (d.path / "task.yaml").string();
+  std::string e = error(taskText("no_such_model.yaml"));
+  EXPECT_EQ(e.rfind(file + ":4:3: plant.model: model file '", 0), 0u) << e;
+  EXPECT_NE(e.find("no_such_model.yaml' does not exist"), std::string::npos) << e;
+  e = error(taskText(kPlanar.string(), "  metabolic_model: umberger2030\n"));
+  EXPECT_NE(e.find(file + ":5:3: plant.metabolic_model: unknown model 'umberger2030' (did you "
+                          "mean 'umberger2003'?)"),
+            std::string::npos)
+      << e;
+  e = error(taskText(kPlanar.string(), "  reserve_coordinates: [\"hip_flexion_rr\"]\n"));
+  EXPECT_NE(e.find("plant.reserve_coordinates[0]: no coordinate matches 'hip_flexion_rr' (did you "
+                   "mean 'hip_flexion_r'?)"),
+            std::string::npos)
+      << e;
+  e = error(taskText(kPlanar.string(), "  reserve_bound: 0\n"));
+  EXPECT_NE(e.find("plant.reserve_bound"), std::string::npos) << e;
+  e = error(taskText(kPlanar.string(), "  acceleration_bound: 10\n"));
+  EXPECT_NE(e.find("plant.acceleration_bound: is only used with implicit_multibody"),
+            std::string::npos)
+      << e;
+  // a malformed model file reports its own file and line
+  std::ofstream(d.path / "bad_model.yaml") << "name: x\nbodies:\n  - name: pelvis\n    mas: 1\n";
+  e = error(taskText("bad_model.yaml"));
+  EXPECT_EQ(e.rfind((d.path / "bad_model.yaml").string() + ":3:5: bodies[0]", 0), 0u) << e;
+}
+
+TEST_F(MusculoskeletalTask, ImplicitMultibodyOption) {
+  REQUIRE_MODEL(kPlanar);
+  TempDir d;
+  const LoadedTask t =
+      task(taskText(kPlanar.string(), "  implicit_multibody: true\n  acceleration_bound: 500\n"),
+           d.path / "task.yaml");
+  Study s(t, reg, [](const std::string&) {});
+  EXPECT_EQ(s.plant().numControls(), 18 + 10);
+  EXPECT_EQ(s.plant().controls()[18].name, "qdd/" + s.plant().states()[0].name.substr(2));
+  EXPECT_EQ(s.plant().controls()[18].bounds.upper, 500.0);
+  EXPECT_FALSE(s.plant().pathConstraints().empty());
+}
+
+// ---------------------------------------------------------------------------------------------
+// Derivatives
+
+TEST(MusculoskeletalModels, FullBodyDynamicsJacobianMatchesFiniteDifferences) {
+  REQUIRE_MODEL(kFull);
+  const auto& s = setupOf(kFull, "*", 50.0, 1.0, 0.01);
+  ASSERT_EQ(s.plant->numControls(), 54 + 23);
+  const auto& f = *s.plant->dynamics();
+  for (unsigned seed : {1u, 2u}) {
+    const auto w = standingPoint(s, seed);
+    // the contacts must be loaded for this to test the contact derivatives
+    const auto grf = s.plant->outputs({"grf/total/y"});
+    double fy = 0.0;
+    auto ows = grf->createWorkspace();
+    grf->eval(ows.get(), w.data(), &fy);
+    EXPECT_GT(fy, 1.0) << "no ground contact at the test state";
+    const DerivativeReport r4 = checkJacobian4(f, w);
+    const DerivativeReport r2 = checkPointFunction(f, w, 1e-6, 1e-6);
+    std::cout << "[ jacobian ] full body, seed " << seed << ": " << r4.checked
+              << " entries, max relative error " << r4.max_error
+              << " (4th-order stencil, best of h = 1e-3..1e-6); " << r2.max_error
+              << " (checkPointFunction, central, h = 1e-6); grf_y " << fy << " N\n";
+    EXPECT_LE(r4.max_error, 1e-6) << r4.worst;
+    EXPECT_EQ(r4.missing, 0);
+    EXPECT_EQ(r2.missing, 0);
+  }
+}
+
+TEST(MusculoskeletalModels, FullBodyOutputsJacobianMatchesFiniteDifferences) {
+  REQUIRE_MODEL(kFull);
+  const auto& s = setupOf(kFull, "*", 50.0, 1.0, 0.01);
+  const auto f = s.plant->outputs({"metabolic_rate", "grf/total/y", "grf/right/x", "com/y",
+                                   "muscle_force/soleus_r", "metabolic_rate/med_gas_l"});
+  const auto w = standingPoint(s, 3);
+  const DerivativeReport r = checkJacobian4(*f, w);
+  std::cout << "[ jacobian ] full-body outputs: " << r.checked << " entries, max relative error "
+            << r.max_error << "\n";
+  EXPECT_LE(r.max_error, 1e-6) << r.worst;
+  EXPECT_EQ(r.missing, 0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Static equilibrium: standing on the ten contacts with reserve torques only
+
+TEST(MusculoskeletalModels, FullBodyStandsInStaticEquilibrium) {
+  REQUIRE_MODEL(kFull);
+  // every coordinate gets a reserve (100 N m or N per unit); excitations at the minimum
+  const auto& s = setupOf(kFull, "*", 100.0, 10.0, 0.01);
+  StaticEquilibriumOptions o;
+  const StaticEquilibriumResult r = solveStaticEquilibrium(s, o);
+  ASSERT_TRUE(r.converged) << r.status;
+  const auto& p = *s.plant;
+  const auto pl = p.pointLayout();
+  std::vector<double> w(pl.size(), 0.0);
+  for (int i = 0; i < pl.nx; ++i) w[pl.x(i)] = r.x[i];
+  for (int j = 0; j < pl.nu; ++j) w[pl.u(j)] = r.u[j];
+  const auto f = p.outputs({"grf/total/x", "grf/total/y", "grf/total/z", "grf/right/y",
+                            "grf/left/y", "com/x", "com/z"});
+  std::vector<double> y(7);
+  auto ws = f->createWorkspace();
+  f->eval(ws.get(), w.data(), y.data());
+  const double weight = p.totalMass() * 9.80665;
+  EXPECT_NEAR(p.totalMass(), 75.16, 0.01);
+  const double rel = std::abs(y[1] - weight) / weight;
+  // reserves on the pelvis translations (N) and the largest joint reserve (N m)
+  const auto names = p.controlNames();
+  double max_reserve = 0.0, pelvis_ty = 0.0;
+  std::string worst;
+  for (int j = 54; j < pl.nu; ++j) {
+    const double tau = 100.0 * r.u[j];
+    if (names[j] == "tau/pelvis_ty") pelvis_ty = tau;
+    if (std::abs(tau) > std::abs(max_reserve)) max_reserve = tau, worst = names[j];
+  }
+  std::cout << "[ standing ] " << r.iterations << " iterations, vertical ground force " << y[1]
+            << " N vs body weight " << weight << " N (relative error " << rel << "); right "
+            << y[3] << " N, left " << y[4] << " N; horizontal " << y[0] << ", " << y[2]
+            << " N; pelvis_ty reserve " << pelvis_ty << " N; largest reserve " << max_reserve
+            << " (" << worst << "); max |qdd| " << r.max_acceleration << ", max |M0 qdd| "
+            << r.max_generalised_residual << ", max |dft/dt| " << r.max_tendon_rate << "\n";
+  EXPECT_LT(rel, 0.01);
+  EXPECT_LT(std::abs(y[0]), 0.01 * weight);
+  EXPECT_LT(std::abs(y[2]), 0.01 * weight);
+  EXPECT_LT(r.max_generalised_residual, 1e-6);
+  EXPECT_LT(r.max_tendon_rate, 1e-6);
+  // both feet carry load
+  EXPECT_GT(y[3], 0.2 * weight);
+  EXPECT_GT(y[4], 0.2 * weight);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Command line: check MODEL, simulate, import-osim
+
+TEST(MusculoskeletalCli, CheckReportsTheFullBodyModel) {
+  REQUIRE_MODEL(kFull);
+  TempDir d;
+  const CliRun r = runDynopt(d.path, "check '" + kFull.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("coordinates: 23\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("muscles: 54 "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("contacts: 10\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("muscle regions: 24 right leg, 24 left leg, 6 trunk"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("path surrogates: 54, max length error"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("total mass: 75.16"), std::string::npos) << r.out;
+  // --set only applies to tasks
+  EXPECT_EQ(runDynopt(d.path, "check '" + kFull.string() + "' --set name=x").code, 2);
+}
+
+TEST(MusculoskeletalCli, SimulatePlanarModelWritesItsFiles) {
+  REQUIRE_MODEL(kPlanar);
+  TempDir d;
+  const CliRun r =
+      runDynopt(d.path, "simulate '" + kPlanar.string() + "' --constant 0.05 --duration 0.1 -o sim");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("simulate: t = 0.1 of 0.1 s (100 %)"), std::string::npos) << r.err;
+  for (const char* f : {"states.csv", "controls.csv", "solution.sto", "grf.csv",
+                        "muscle_forces.csv", "summary.json", "config.resolved.yaml"})
+    EXPECT_TRUE(fs::exists(d.path / "sim" / f)) << f;
+  const Table states = readTable(d.path / "sim" / "states.csv");
+  EXPECT_EQ(states.rows(), 21);  // 0, 0.005, ..., 0.1 s
+  EXPECT_EQ(states.columns.size(), 1u + 2 * 10 + 2 * 18);
+  EXPECT_DOUBLE_EQ(states.data(states.rows() - 1, 0), 0.1);
+  const Table grf = readTable(d.path / "sim" / "grf.csv");
+  EXPECT_EQ(grf.columns[1], "grf/right/x");
+  EXPECT_EQ(grf.rows(), 21);
+  const Table mf = readTable(d.path / "sim" / "muscle_forces.csv");
+  EXPECT_EQ(mf.columns.size(), 1u + 18);
+  // the model falls from its default pose: the pelvis height decreases, forces stay finite
+  const int ty = static_cast<int>(std::find(states.columns.begin(), states.columns.end(),
+                                            "q/pelvis_ty") - states.columns.begin());
+  ASSERT_LT(ty, static_cast<int>(states.columns.size()));
+  EXPECT_LT(states.data(20, ty), states.data(0, ty));
+  EXPECT_TRUE(mf.data.allFinite());
+  EXPECT_NE(slurp(d.path / "sim" / "summary.json").find("\"status\": \"simulated\""),
+            std::string::npos);
+  // never overwritten without --force
+  EXPECT_EQ(runDynopt(d.path, "simulate '" + kPlanar.string() + "' --constant 0.05 --duration "
+                              "0.01 -o sim").code,
+            2);
+  // --on-ground: the contacts carry the body weight at the start
+  const CliRun g = runDynopt(d.path, "simulate '" + kPlanar.string() +
+                                         "' --constant 0.05 --duration 0.01 --on-ground -o ground");
+  ASSERT_EQ(g.code, 0) << g.err;
+  const Table g0 = readTable(d.path / "ground" / "grf.csv");
+  EXPECT_NEAR(g0.data(0, 8), 75.1646 * 9.80665, 1e-3);  // grf/total/y at t = 0
+}
+
+TEST(MusculoskeletalCli, SimulateFromAControlsFileAndInitialState) {
+  REQUIRE_MODEL(kPlanar);
+  TempDir d;
+  const auto& s = setupOf(kPlanar);
+  // excitations ramping from 0.02 to 0.3; the initial pose lowered onto the ground
+  std::ofstream c(d.path / "controls.csv");
+  c << "time";
+  for (const auto& m : s.model.muscles) c << "," << m.name;
+  c << ",unrelated\n";
+  for (double t : {0.0, 0.02, 0.05}) {
+    c << t;
+    for (size_t m = 0; m < s.model.muscles.size(); ++m) c << "," << 0.02 + 5.6 * t;
+    c << ",7\n";
+  }
+  c.close();
+  const Eigen::VectorXd q = lowerOntoGround(s, s.skeleton.defaultCoordinates(), 1e-3);
+  std::ofstream ini(d.path / "initial.csv");
+  ini << "time";
+  for (int j = 0; j < 10; ++j) ini << "," << s.plant->states()[j].name;
+  ini << "\n0";
+  for (int j = 0; j < 10; ++j) ini << "," << formatValue(q[j]);
+  ini << "\n";
+  ini.close();
+  const CliRun r = runDynopt(d.path, "simulate '" + kPlanar.string() +
+                                   "' --controls controls.csv --initial initial.csv --duration "
+                                   "0.05 --step 0.01 -o sim");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("ignored 1 column(s) that name no muscle: unrelated"), std::string::npos)
+      << r.err;
+  const Table u = readTable(d.path / "sim" / "controls.csv");
+  ASSERT_EQ(u.rows(), 6);
+  EXPECT_NEAR(u.data(1, 1), 0.02 + 5.6 * 0.01, 1e-12);
+  EXPECT_NEAR(u.data(5, 1), 0.3, 1e-12);
+  const Table grf = readTable(d.path / "sim" / "grf.csv");
+  EXPECT_GT(grf.data(0, 8), 0.0);  // grf/total/y: on the ground from the start
+  const Table x = readTable(d.path / "sim" / "states.csv");
+  EXPECT_NEAR(x.data(0, 1 + 1), q[1], 1e-12);
+}
+
+TEST(MusculoskeletalCli, SimulateRejectsBadInput) {
+  REQUIRE_MODEL(kPlanar);
+  TempDir d;
+  const std::string m = "'" + kPlanar.string() + "'";
+  CliRun r = runDynopt(d.path, "simulate " + m + " --constant 0.1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("missing --duration"), std::string::npos) << r.err;
+  r = runDynopt(d.path, "simulate " + m + " --duration 0.1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--controls FILE or --constant VALUE"), std::string::npos) << r.err;
+  r = runDynopt(d.path, "simulate " + m + " --constant 1.5 --duration 0.1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("outside [0, 1]"), std::string::npos) << r.err;
+  std::ofstream(d.path / "partial.csv") << "time,e/soleus_r\n0,0.1\n";
+  r = runDynopt(d.path, "simulate " + m + " --controls partial.csv --duration 0.1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("partial.csv: no excitation column for 17 muscle(s)"), std::string::npos)
+      << r.err;
+  r = runDynopt(d.path, "simulate " + m + " --constant 0.1 --duraton 0.1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("did you mean '--duration'?"), std::string::npos) << r.err;
+  std::ofstream(d.path / "task.yaml") << "name: x\nplant: { type: double_integrator }\n";
+  r = runDynopt(d.path, "simulate task.yaml --constant 0.1 --duration 0.1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("not a model file"), std::string::npos) << r.err;
+  for (const auto& e : fs::directory_iterator(d.path))
+    EXPECT_FALSE(e.is_directory()) << "wrote " << e.path();
+}
+
+TEST(MusculoskeletalCli, ImportOsimIsWired) {
+  const fs::path osim = fs::path(DYNOPT_SOURCE_DIR) / ".." / "shared" / "data" / "opensim" /
+                        "gait10dof18musc.osim";
+  if (!fs::exists(osim)) GTEST_SKIP() << osim << " is absent";
+  TempDir d;
+  CliRun r = runDynopt(d.path, "import-osim '" + osim.string() + "' -o planar.yaml --add-foot-contacts");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(d.path / "planar.yaml"));
+  r = runDynopt(d.path, "check planar.yaml");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("coordinates: 10\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("contacts: 10\n"), std::string::npos) << r.out;
+  EXPECT_EQ(runDynopt(d.path, "import-osim").code, 2);
+}
