@@ -37,47 +37,37 @@ DirectCollocation::DirectCollocation(const Problem& problem, const CollocationOp
   // Variables are interleaved point by point (x_i, u_i), which keeps the KKT matrix banded in
   // its natural order; MUMPS's orderings then find less fill (measured faster than grouping all
   // states first).
+  // One scaled NLP variable for v at normalised time tau; `first` / `last` add the initial /
+  // final bounds.
+  auto addVar = [&](const VariableInfo& v, const std::string& name, double tau, bool first,
+                    bool last) {
+    Bounds b = v.bounds;
+    if (first) b = b.intersect(v.initial);
+    if (last) b = b.intersect(v.final);
+    double sc, of;
+    scaleFromBounds(v.bounds, v.scale, sc, of);
+    return nlp.addVariable(name, b.lower, b.upper, midpointGuess(v, tau), sc, of);
+  };
   xv_.assign(npts, std::vector<int>(nx));
   if (opt_.controls == ControlMode::MeshPoints) uv_.assign(npts, std::vector<int>(nu));
   for (int i = 0; i < npts; ++i) {
-    for (int s = 0; s < nx; ++s) {
-      const auto& v = problem_.states[s];
-      Bounds b = v.bounds;
-      if (i == 0) b = b.intersect(v.initial);
-      if (i == npts - 1) b = b.intersect(v.final);
-      double sc, of;
-      scaleFromBounds(v.bounds, v.scale, sc, of);
-      xv_[i][s] = nlp.addVariable(v.name + "@" + std::to_string(i), b.lower, b.upper,
-                                  midpointGuess(v, tau_[i]), sc, of);
-    }
+    const std::string at = "@" + std::to_string(i);
+    for (int s = 0; s < nx; ++s)
+      xv_[i][s] = addVar(problem_.states[s], problem_.states[s].name + at, tau_[i], i == 0,
+                         i == npts - 1);
     if (opt_.controls != ControlMode::MeshPoints) continue;
-    for (int j = 0; j < nu; ++j) {
-      const auto& v = problem_.controls[j];
-      Bounds b = v.bounds;
-      if (i == 0) b = b.intersect(v.initial);
-      if (i == npts - 1) b = b.intersect(v.final);
-      double sc, of;
-      scaleFromBounds(v.bounds, v.scale, sc, of);
-      uv_[i][j] = nlp.addVariable(v.name + "@" + std::to_string(i), b.lower, b.upper,
-                                  midpointGuess(v, tau_[i]), sc, of);
-    }
+    for (int j = 0; j < nu; ++j)
+      uv_[i][j] = addVar(problem_.controls[j], problem_.controls[j].name + at, tau_[i], i == 0,
+                         i == npts - 1);
   }
-  if (opt_.controls == ControlMode::MeshPoints) {
-  } else {
+  if (opt_.controls == ControlMode::Nodes) {
     const int M = opt_.control_nodes;
     nodes_.assign(M, std::vector<int>(nu));
     for (int m = 0; m < M; ++m)
-      for (int j = 0; j < nu; ++j) {
-        const auto& v = problem_.controls[j];
-        Bounds b = v.bounds;
-        if (m == 0) b = b.intersect(v.initial);
-        if (m == M - 1) b = b.intersect(v.final);
-        double sc, of;
-        scaleFromBounds(v.bounds, v.scale, sc, of);
-        nodes_[m][j] = nlp.addVariable(v.name + "#node" + std::to_string(m), b.lower, b.upper,
-                                       midpointGuess(v, static_cast<double>(m) / (M - 1)), sc,
-                                       of);
-      }
+      for (int j = 0; j < nu; ++j)
+        nodes_[m][j] = addVar(problem_.controls[j],
+                              problem_.controls[j].name + "#node" + std::to_string(m),
+                              static_cast<double>(m) / (M - 1), m == 0, m == M - 1);
   }
   for (int l = 0; l < np; ++l) {
     const auto& v = problem_.parameters[l];
