@@ -13,6 +13,7 @@
 #include <cstring>
 #include <exception>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -29,6 +30,7 @@
 #include "bodies/models/osim_import.hpp"
 #include "tasks/musculoskeletal/musculoskeletal_setup.hpp"
 #include "tasks/musculoskeletal/simulate.hpp"
+#include "speech/jaw/speech_metrics.hpp"
 #include "tasks/register/register_all.hpp"
 
 namespace {
@@ -51,6 +53,7 @@ const char* const kUsage =
     "  sweep SWEEP.yaml    solve a task over a grid of --set values in parallel processes\n"
     "  simulate MODEL.yaml forward-simulate a model with given excitations (CVODES)\n"
     "  import-osim IN.osim convert an OpenSim model to a dynopt model file\n"
+    "  speech metrics DIR  post-process jaw-cycle results (speech_metrics.json, speech/README.md)\n"
     "\n"
     "options:\n"
     "  -h, --help          help (also after a command: dynopt run --help)\n"
@@ -79,12 +82,15 @@ const char* const kRunUsage =
 const char* const kCheckUsage =
     "usage: dynopt check TASK.yaml [--set KEY.PATH=VALUE]... [--check-derivatives]\n"
     "       dynopt check MODEL.yaml\n"
+    "       dynopt check SWEEP.yaml [--set KEY.PATH=VALUE]...\n"
     "\n"
     "Reads the task strictly, builds plant, problem, transcription and initial guess, and prints\n"
     "the variables with their bounds, the costs and constraints and the NLP size. Writes nothing.\n"
     "A model file (top-level key 'bodies') is read strictly instead and summarised: bodies,\n"
     "coordinates, muscles (per side and region), contacts, total mass and the path surrogates'\n"
     "fit errors (without refitting them).\n"
+    "A sweep file (top-level key 'task' or 'axes') is read strictly and its task is built at every corner\n"
+    "of the grid with the overrides those points would get (--set here edits the sweep file).\n"
     "Exit codes: 0 valid, 2 bad input.\n";
 
 const char* const kDescribeUsage =
@@ -198,6 +204,52 @@ int checkModel(const TaskArgs& t) {
   return kExitOk;
 }
 
+/// True when the file's top level has a `task:` or `axes:` key (a sweep file,
+/// engine/sweep/sweep.hpp; task files have neither).
+bool isSweepFile(const std::string& file) {
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("axes:", 0) == 0 || line.rfind("task:", 0) == 0) return true;
+  return false;
+}
+
+/// `dynopt check SWEEP.yaml`: the sweep file strictly, then the task at every corner of the
+/// grid (first and last value of each axis) with the overrides that point's run would get.
+int checkSweep(const TaskArgs& t) {
+  if (t.check_derivatives)
+    throw InputError(t.file + " is a sweep file: --check-derivatives applies to tasks");
+  const dynopt::SweepConfig cfg = dynopt::loadSweepConfig(t.file, t.sets);
+  dynopt::RegistrySet reg;
+  dynopt::registerAll(reg);
+  const size_t na = cfg.axes.size();
+  size_t points = 1;
+  for (const auto& a : cfg.axes) points *= a.values.size();
+  std::cout << "sweep: " << t.file << "\n  task: " << cfg.task << "\n  points: " << points
+            << " (" << na << " axes)\n";
+  for (const auto& a : cfg.axes)
+    std::cout << "  axis " << a.key << (a.reciprocal ? " (reciprocal)" : "") << ": "
+              << a.values.size() << " values, " << a.values.front() << " .. " << a.values.back()
+              << "\n";
+  int checked = 0;
+  for (size_t corner = 0; corner < (size_t{1} << na); ++corner) {
+    std::vector<int> index(na);
+    bool duplicate = false;
+    for (size_t a = 0; a < na; ++a) {
+      const bool last = (corner >> a) & 1u;
+      if (last && cfg.axes[a].values.size() == 1) duplicate = true;
+      index[a] = last ? static_cast<int>(cfg.axes[a].values.size()) - 1 : 0;
+    }
+    if (duplicate) continue;
+    const dynopt::LoadedTask task = dynopt::loadTask(cfg.task, pointOverrides(cfg, index), reg);
+    dynopt::Study study(task, reg);  // builds plant, problem and transcription
+    ++checked;
+  }
+  std::cout << "  task checked at " << checked << " corner point(s) of the grid\n";
+  std::cout << "ok: " << t.file << " is a valid sweep\n";
+  return kExitOk;
+}
+
 int cmdCheck(const std::vector<std::string>& args) {
   const TaskArgs t = parseTaskArgs(args, false);
   if (t.help) {
@@ -205,6 +257,7 @@ int cmdCheck(const std::vector<std::string>& args) {
     return kExitOk;
   }
   if (dynopt::tasks::isModelFile(t.file)) return checkModel(t);
+  if (isSweepFile(t.file)) return checkSweep(t);
   dynopt::RegistrySet reg;
   dynopt::registerAll(reg);
   const dynopt::LoadedTask task = dynopt::loadTask(t.file, t.sets, reg);
@@ -309,6 +362,7 @@ int main(int argc, char** argv) {
     if (cmd == "check") return cmdCheck(rest);
     if (cmd == "describe") return cmdDescribe(rest);
     if (cmd == "import-osim") return dynopt::bodies::importOsimMain(argc, argv);
+    if (cmd == "speech") return dynopt::speech::speechMain(rest);
     if (cmd == "simulate") {
       installInterruptHandler();
       return dynopt::tasks::simulateMain(rest);
@@ -320,7 +374,7 @@ int main(int argc, char** argv) {
     }
     throw InputError("unknown command '" + cmd + "'" +
                      dynopt::didYouMean(cmd, {"run", "check", "describe", "sweep", "simulate",
-                                              "import-osim"}) +
+                                              "import-osim", "speech"}) +
                      " (dynopt --help lists the commands)");
   } catch (const dynopt::ConfigError& e) {
     std::cerr << e.what() << "\n";

@@ -36,6 +36,9 @@ ShootingOptions shootingOptions(const ShootingConfig& c, int intervals) {
   o.rtol = c.rtol;
   o.atol = c.atol;
   o.path_points_per_interval = c.path_points_per_interval;
+  o.sensitivity_error_control = c.sensitivity_error_control;
+  o.staggered_corrector = c.staggered_corrector;
+  o.restart_at_nodes = c.restart_at_nodes;
   return o;
 }
 

@@ -56,6 +56,9 @@ struct ShootingConfig {
   double rtol = 1e-8;
   double atol = 1e-10;
   int path_points_per_interval = 1;
+  bool sensitivity_error_control = true;
+  bool staggered_corrector = true;
+  bool restart_at_nodes = true;
   template <class V>
   void visit(V& v) {
     v("control_nodes", control_nodes, "-", "piecewise-linear nodes per control",
@@ -65,6 +68,14 @@ struct ShootingConfig {
       {.min = 0.0, .min_exclusive = true});
     v("path_points_per_interval", path_points_per_interval, "-",
       "points per shooting interval where path constraints are imposed", {.min = 1, .max = 1e4});
+    v("sensitivity_error_control", sensitivity_error_control, "-",
+      "sensitivities take part in CVODES's local error test (false: the states alone choose "
+      "the steps; often several times faster, derivatives slightly less accurate)");
+    v("staggered_corrector", staggered_corrector, "-",
+      "CVODES staggered sensitivity corrector (false: simultaneous)");
+    v("restart_at_nodes", restart_at_nodes, "-",
+      "re-initialise CVODES at every control node, where the controls have a kink (false: "
+      "only stop there and keep the BDF history)");
   }
   bool operator==(const ShootingConfig&) const = default;
 };

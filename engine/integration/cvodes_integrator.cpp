@@ -400,13 +400,15 @@ struct CvodesIntegrator::Impl {
                           s->yS),
             "CVodeSensInit");
       check(CVodeSensEEtolerances(s->cv), "CVodeSensEEtolerances");
-      check(CVodeSetSensErrCon(s->cv, SUNTRUE), "CVodeSetSensErrCon");
+      check(CVodeSetSensErrCon(s->cv, opt.sensitivity_error_control ? SUNTRUE : SUNFALSE),
+            "CVodeSetSensErrCon");
       if (nq > 0) {
         s->qS = N_VCloneVectorArray(nsens, s->q);
         for (int j = 0; j < nsens; ++j) N_VConst(0.0, s->qS[j]);
         check(CVodeQuadSensInit(s->cv, cbQuadSens, s->qS), "CVodeQuadSensInit");
         check(CVodeQuadSensEEtolerances(s->cv), "CVodeQuadSensEEtolerances");
-        check(CVodeSetQuadSensErrCon(s->cv, SUNTRUE), "CVodeSetQuadSensErrCon");
+        check(CVodeSetQuadSensErrCon(s->cv, opt.sensitivity_error_control ? SUNTRUE : SUNFALSE),
+              "CVodeSetQuadSensErrCon");
       }
     }
     auto& ref = *s;

@@ -81,6 +81,10 @@ struct CvodesOptions {
   double min_step = 1e-12;
   int max_order = 5;         ///< BDF order limit (1..5)
   bool staggered = true;     ///< CV_STAGGERED sensitivity corrector, else CV_SIMULTANEOUS
+  /// Sensitivities (and quadrature sensitivities) take part in the local error test
+  /// (CVodeSetSensErrCon / CVodeSetQuadSensErrCon). Off, only states and quadratures choose the
+  /// steps; the sensitivities are still solved to the corrector tolerance on those steps.
+  bool sensitivity_error_control = true;
   /// Re-initialise CVODES at every control node (restart at order 1 across the kink). When
   /// false the integrator only stops at the nodes and keeps its BDF history (measured in
   /// bench_shooting; the default restart is the safe choice for a C0 right-hand side).

@@ -155,6 +155,10 @@ std::string summaryJson(const Solution& s) {
                   {"jacobian_nonzeros", s.size.jacobian_nonzeros},
                   {"hessian_nonzeros", s.size.hessian_nonzeros},
                   {"hessian", s.hessian}};
+  if (!s.counters.empty()) {
+    auto& c = j["counters"] = nlohmann::ordered_json::object();
+    for (const auto& [n, v] : s.counters) c[n] = num(v);
+  }
   j["plant"] = s.plant;
   j["transcription"] = s.transcription;
   auto& params = j["parameters"] = nlohmann::ordered_json::object();

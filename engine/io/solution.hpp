@@ -41,6 +41,8 @@ struct Solution {
   std::string task_file;
   Trajectory trajectory;
   std::vector<IterationRecord> log;
+  /// transcription work counters (Transcription::counters), in summary.json "counters"
+  std::vector<std::pair<std::string, double>> counters;
   std::optional<DerivativeReport> derivative_check;
 };
 

@@ -362,6 +362,7 @@ Solution Study::solve() {
   s.task_file = task_.file.string();
   s.trajectory = transcription_->unpack(r.z.data());
   s.log = r.log;
+  s.counters = transcription_->counters();
   s.derivative_check = derivative_report_;
   log("dynopt: " + s.status + " (" + s.ipopt_status_name + ") after " +
       std::to_string(s.iterations) + " iterations; objective " + fmt("%.10g", s.objective) +

@@ -261,22 +261,32 @@ std::vector<std::vector<SweepPoint>> sweepChains(const SweepConfig& cfg) {
   return chains;
 }
 
-namespace {
-
-pid_t launchPoint(const SweepConfig& cfg, const SweepPoint& p, const std::string& exe,
-                  const std::string& warm) {
-  std::vector<std::string> args = {exe, "run", cfg.task, "-o", p.dir};
+std::vector<std::string> pointOverrides(const SweepConfig& cfg, const std::vector<int>& index) {
+  std::vector<std::string> sets;
   for (size_t a = 0; a < cfg.axes.size(); ++a) {
-    std::string v = cfg.axes[a].values[p.index[a]];
+    std::string v = cfg.axes[a].values[index[a]];
     if (cfg.axes[a].reciprocal) {
       char buf[64];
       std::snprintf(buf, sizeof buf, "%.17g", 1.0 / std::strtod(v.c_str(), nullptr));
       v = buf;
     }
-    args.push_back("--set=" + cfg.axes[a].key + "=" + v);
+    sets.push_back(cfg.axes[a].key + "=" + v);
   }
-  for (const auto& s : cfg.set) args.push_back("--set=" + s);
-  if (!warm.empty()) args.push_back("--set=problem.guess.result=" + warm);
+  sets.insert(sets.end(), cfg.set.begin(), cfg.set.end());
+  return sets;
+}
+
+namespace {
+
+pid_t launchPoint(const SweepConfig& cfg, const SweepPoint& p, const std::string& exe,
+                  const std::string& warm) {
+  std::vector<std::string> args = {exe, "run", cfg.task, "-o", p.dir};
+  for (const auto& s : pointOverrides(cfg, p.index)) args.push_back("--set=" + s);
+  if (!warm.empty()) {
+    // the warm start replaces any guess file of the task (file and result are exclusive)
+    args.push_back("--set=problem.guess.file=\"\"");
+    args.push_back("--set=problem.guess.result=" + warm);
+  }
   const std::string log = p.dir + ".log";
   const pid_t pid = fork();
   if (pid < 0) throw InternalError("fork failed");

@@ -5,7 +5,8 @@
 /// A sweep file names a task file and one or more *axes*, each a config key path with a list
 /// of values; the grid is their Cartesian product. The first axis is the *chain* axis: points
 /// along it are solved in order and each is warm-started from the solved neighbour before it
-/// (`problem.guess.result = <neighbour's result folder>`). Chains (combinations of the other
+/// (`problem.guess.result = <neighbour's result folder>`, clearing any `problem.guess.file` of the
+/// task, which then seeds only the first point of each chain). Chains (combinations of the other
 /// axes) are independent and run in parallel child processes (Ipopt 3.11 is not thread-safe),
 /// up to `jobs` at a time; under MPI (`mpirun -n K dynopt sweep ...`) rank r takes the chains
 /// c with c mod K = r and rank 0 gathers the table. Every point is an ordinary `dynopt run`
@@ -70,6 +71,8 @@ struct SweepPoint {
   std::vector<int> index;
   std::string dir;
 };
+/// The `key=value` overrides a point's run gets (axis values, reciprocal applied, then `set`).
+std::vector<std::string> pointOverrides(const SweepConfig& cfg, const std::vector<int>& index);
 /// Grid points in chain order (chain-axis index fastest within a chain).
 std::vector<std::vector<SweepPoint>> sweepChains(const SweepConfig& cfg);
 

@@ -13,6 +13,16 @@ namespace dynopt {
 
 namespace {
 
+CvodesOptions cvodesOptions(const ShootingOptions& o) {
+  CvodesOptions co;
+  co.rtol = o.rtol;
+  co.atol = o.atol;
+  co.sensitivity_error_control = o.sensitivity_error_control;
+  co.staggered = o.staggered_corrector;
+  co.restart_at_nodes = o.restart_at_nodes;
+  return co;
+}
+
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kTauEps = 1e-12;
 constexpr double kIpoptInf = 1e20;
@@ -383,9 +393,7 @@ ShootingTranscription::Impl::Impl(const Problem& problem, const ShootingOptions&
     if (c.normalise == Normalisation::Displacement) r.disp = std::make_unique<FnUse>(c.displacement);
     costs_.push_back(std::move(r));
   }
-  CvodesOptions co;
-  co.rtol = opt_.rtol;
-  co.atol = opt_.atol;
+  const CvodesOptions co = cvodesOptions(opt_);
   integ_ = std::make_unique<CvodesIntegrator>(dyn, integrands, nx_, nu_, np_, co);
   integrands_ = integrands;
 
@@ -766,9 +774,7 @@ Trajectory ShootingTranscription::Impl::unpack(const double* z) const {
     for (int j = 0; j < nu_; ++j)
       tr.controls(i, j) = (1.0 - a) * ctrl.values(m, j) + a * ctrl.values(m + 1, j);
   }
-  CvodesOptions co;
-  co.rtol = opt_.rtol;
-  co.atol = opt_.atol;
+  const CvodesOptions co = cvodesOptions(opt_);
   // Same integrands, sensitivities and tolerances as the NLP evaluation: the step sequence is
   // then identical (outputs are interpolated and never change the steps), so the states at the
   // shooting nodes and the final time are bit-identical to those the optimiser saw.
@@ -851,9 +857,7 @@ void ShootingTranscription::Impl::seedFromSimulation(std::vector<double>& z,
   rq.p.resize(np_);
   for (int l = 0; l < np_; ++l) rq.p(l) = physical(z.data(), pv_[l]);
   if (!(rq.duration > 0.0)) return;
-  CvodesOptions co;
-  co.rtol = opt_.rtol;
-  co.atol = opt_.atol;
+  const CvodesOptions co = cvodesOptions(opt_);
   CvodesIntegrator integ(prob_.plant->dynamics(), {}, nx_, nu_, np_, co);
   for (int k = 0; k + 1 < K_; ++k) {
     rq.tau_a = shoot_tau_[k];
@@ -937,5 +941,14 @@ ShootingStats ShootingTranscription::stats() const {
   return s;
 }
 const std::string& ShootingTranscription::lastFailure() const { return impl_->last_failure_; }
+std::vector<std::pair<std::string, double>> ShootingTranscription::counters() const {
+  const ShootingStats st = stats();
+  return {{"nlp_evaluations", static_cast<double>(st.evaluations)},
+          {"failed_evaluations", static_cast<double>(st.failed_evaluations)},
+          {"cvodes_integrations", static_cast<double>(st.integrator.integrations)},
+          {"cvodes_steps", static_cast<double>(st.integrator.steps)},
+          {"cvodes_rhs_evaluations", static_cast<double>(st.integrator.rhs_evals)},
+          {"cvodes_seconds", st.integrator.seconds}};
+}
 
 }  // namespace dynopt

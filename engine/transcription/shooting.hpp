@@ -75,6 +75,12 @@ struct ShootingOptions {
   int control_nodes = 16;  ///< piecewise-linear nodes per control (>= 2)
   double rtol = 1e-8;      ///< CVODES relative tolerance
   double atol = 1e-10;     ///< CVODES absolute tolerance (state units)
+  /// include the sensitivities in CVODES's local error test (CVodeSetSensErrCon); false lets
+  /// the states alone choose the steps (sensitivities then follow that step sequence)
+  bool sensitivity_error_control = true;
+  bool staggered_corrector = true;  ///< CV_STAGGERED, else CV_SIMULTANEOUS
+  /// re-initialise CVODES at every control node (CvodesOptions::restart_at_nodes)
+  bool restart_at_nodes = true;
   /// path constraints checked at this many equally spaced points per shooting interval plus
   /// the final time
   int path_points_per_interval = 1;
@@ -119,6 +125,8 @@ class ShootingTranscription final : public Transcription {
   /// Normalised times of the control nodes (M values from 0 to 1).
   const std::vector<double>& nodeTau() const;
   ShootingStats stats() const;
+  /// stats() as named counters (summary.json "counters")
+  std::vector<std::pair<std::string, double>> counters() const override;
   /// Message of the last failed integration inside an NLP evaluation ("" if none failed).
   const std::string& lastFailure() const;
 

@@ -29,6 +29,8 @@ class Transcription {
   virtual std::vector<std::pair<std::string, double>> costTerms(const double* z) = 0;
   /// Final time at z (s).
   virtual double finalTime(const double* z) const = 0;
+  /// Work counters of the transcription for the run summary (e.g. CVODES steps), name -> value.
+  virtual std::vector<std::pair<std::string, double>> counters() const { return {}; }
 };
 
 }  // namespace dynopt

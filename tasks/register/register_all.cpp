@@ -2,6 +2,7 @@
 
 #include "engine/components/register_engine.hpp"
 #include "tasks/examples/register_examples.hpp"
+#include "speech/jaw/register_speech.hpp"
 #include "tasks/musculoskeletal/register_musculoskeletal.hpp"
 
 namespace dynopt {
@@ -10,6 +11,7 @@ void registerAll(RegistrySet& reg) {
   registerEngine(reg);
   tasks::registerExamples(reg);
   tasks::registerMusculoskeletal(reg);
+  speech::registerSpeech(reg);
 }
 
 }  // namespace dynopt

@@ -6,7 +6,8 @@ namespace dynopt {
 
 class RegistrySet;
 
-/// Registers the engine components, the example plants and the musculoskeletal plant.
+/// Registers the engine components, the example plants, the musculoskeletal plant and the
+/// speech components (speech/jaw/register_speech.hpp).
 void registerAll(RegistrySet& reg);
 
 }  // namespace dynopt

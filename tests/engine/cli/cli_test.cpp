@@ -430,10 +430,40 @@ TEST(Cli, CheckAcceptsEveryShippedConfig) {
       EXPECT_NE(r.out.find("is a valid model file"), std::string::npos) << r.out;
       continue;
     }
+    if (r.out.find("sweep: ") == 0) {  // sweep files: the task at the grid's corners
+      EXPECT_NE(r.out.find("is a valid sweep"), std::string::npos) << r.out;
+      continue;
+    }
     EXPECT_NE(r.out.find("NLP: "), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("states ("), std::string::npos) << r.out;
   }
   EXPECT_GE(n, 5);
+  EXPECT_TRUE(box.folders().empty());
+}
+
+TEST(Cli, CheckSweepBuildsTheTaskAtTheGridCorners) {
+  Sandbox box;
+  box.write("di.yaml", kBase);
+  box.write("good.yaml",
+            "task: di.yaml\naxes:\n  - {key: problem.time.final, values: [1, 2, 4], "
+            "transform: reciprocal}\n  - {key: transcription.intervals, values: [10, 30]}\n");
+  const Result ok = box.run("check good.yaml");
+  EXPECT_EQ(ok.code, 0) << ok.err;
+  EXPECT_NE(ok.out.find("points: 6 (2 axes)"), std::string::npos) << ok.out;
+  EXPECT_NE(ok.out.find("checked at 4 corner point(s)"), std::string::npos) << ok.out;
+  // the last value of the second axis is invalid for the task: found without solving
+  box.write("bad.yaml",
+            "task: di.yaml\naxes:\n  - {key: problem.time.final, values: [1, 2]}\n"
+            "  - {key: transcription.intervals, values: [10, 0]}\n");
+  const Result bad = box.run("check bad.yaml");
+  EXPECT_EQ(bad.code, 2) << bad.out;
+  EXPECT_NE(bad.err.find("transcription.intervals"), std::string::npos) << bad.err;
+  // a misspelt sweep key: file, line and key
+  box.write("typo.yaml", "task: di.yaml\naxis:\n  - {key: problem.time.final, values: [1]}\n");
+  const Result typo = box.run("check typo.yaml");
+  EXPECT_EQ(typo.code, 2) << typo.out;
+  EXPECT_NE(typo.err.find("typo.yaml:2:1"), std::string::npos) << typo.err;
+  EXPECT_NE(typo.err.find("axes"), std::string::npos) << typo.err;
   EXPECT_TRUE(box.folders().empty());
 }
 

@@ -1,0 +1,65 @@
+# Periodic jaw cycle (speech extension of Pandy & Anderson 2000, Phonetica 57:219-228, last
+# section; task definition: ../shared/docs/jaw_hyoid_parameters.md section 5).
+#
+# One cycle of period T = 1/f of the jaw-hyoid model (configs/models/jaw_hyoid.yaml, 4 dof,
+# 17 muscles): closed at t = 0 (lower incisor within c0 = 1.5 mm of occlusion), opened by at
+# least A at t = T/2, every state periodic (coordinates, speeds, activations, tendon forces),
+# minimising the muscles' metabolic energy per cycle, J = integral of plant output
+# `metabolic_rate` (W) over the cycle (J per cycle ~ J per syllable).
+#
+#   f: problem.time.final = 1/f              (default 0.2 s: f = 5 Hz)
+#   A: problem.point_constraints[1].amplitude (default 0.010 m)
+#   c0: problem.point_constraints[*].clearance (0.0015 m)
+#
+#   dynopt run configs/speech/jaw_cycle.yaml -o results/jaw_5hz
+#   dynopt run configs/speech/jaw_cycle.yaml --set problem.time.final=0.125 \
+#       --set problem.point_constraints[1].amplitude=0.015 -o results/jaw_8hz_15mm
+#   dynopt speech metrics results/jaw_5hz     # energy/s, heat terms, bursts, paths
+#
+# Basal heat: the cost is net muscle energy (Bhargava et al. 2004 model of the model file; no
+# whole-body basal rate: the model's basal_rate is 0). The Umberger 2003 model is
+# `--set plant.metabolic_model=umberger2003`. The 1 W/kg muscle heat floor is a constant power
+# and is added in post-processing (speech_metrics.json: energy.with_floor); adding it to the
+# cost would not change the optimal cycle at a given f. See speech/README.md.
+name: jaw_cycle
+plant:
+  type: musculoskeletal
+  model: ../models/jaw_hyoid.yaml
+problem:
+  time: {initial: 0.0, final: 0.2}
+  bounds:
+    # speed bounds (the model's default is +-50): generous for speech (peak incisor speed at
+    # 10 Hz and 15 mm is about 0.5 m/s, i.e. ~6 rad/s), tight enough to scale the NLP well
+    "v/jaw_opening": [-20.0, 20.0]
+    "v/condyle_translation": [-0.3, 0.3]
+    "v/hyoid_*": [-0.3, 0.3]
+    "ft/*": [0.0, 2.0]
+  guess:
+    # a converged 5 Hz, 10 mm cycle (interpolated in normalised time, so it fits any f)
+    file: jaw_cycle_guess.sto
+  costs:
+    - {name: energy, type: plant_output, output: metabolic_rate}
+  endpoint_constraints:
+    - {name: periodic, type: periodic, states: ["*"]}
+  point_constraints:
+    # closed at t = 0: d(0) = y_closed - y_incisor(0) <= c0
+    - {name: closed, type: incisor_opening, mode: closed, at: 0.0, clearance: 0.0015}
+    # open at t = T/2: d(T/2) >= c0 + A
+    - {name: open, type: incisor_opening, mode: open, at: 0.5, clearance: 0.0015, amplitude: 0.010}
+# Trapezoidal collocation, 20 intervals (h = T/20: 5 ms at 10 Hz, 50 ms at 1 Hz), excitations
+# at every mesh point. The plant has no exact Hessian: limited-memory BFGS.
+transcription: {type: trapezoidal, intervals: 20}
+solver:
+  type: ipopt
+  hessian: limited_memory
+  max_iterations: 3000
+  # L-BFGS creeps on this objective (the dual infeasibility stalls near 1e-3 while the
+  # objective has settled to 1e-5): stop when the objective changes by < 1e-5 (relative) over
+  # 10 iterations with the constraints met to 1e-6 ("converged_acceptable").
+  tolerance: 1.0e-4
+  acceptable_tolerance: 1.0e-2
+  ipopt:
+    acceptable_iter: 10
+    acceptable_obj_change_tol: 1.0e-5
+    acceptable_constr_viol_tol: 1.0e-6
+    acceptable_compl_inf_tol: 1.0e-4

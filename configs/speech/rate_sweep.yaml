@@ -1,0 +1,59 @@
+# Speaking-rate sweep: minimum-energy jaw cycles at f = 1..10 Hz for three openings
+# A = 5, 10, 15 mm (hypo-, normal and hyperspeech), 30 points.
+#
+#   dynopt sweep configs/speech/rate_sweep.yaml            # -> results/speech/rate_sweep/
+#   dynopt sweep configs/speech/rate_sweep.yaml --jobs 1   # fewer processes
+#
+# Each point is `dynopt run jaw_cycle.yaml` with problem.time.final = 1/f and the opening A,
+# warm-started from the previous frequency of its chain (same A), then post-processed by
+# `dynopt speech metrics` (speech_metrics.json). Interrupt it at any time (Ctrl-C): a rerun
+# skips the finished points. table.csv / table.json list every point; the plots mark the
+# minimum of each A line. See speech/README.md for how to read them.
+task: jaw_cycle.yaml
+output: results/speech/rate_sweep
+jobs: 2
+axes:
+  # chain axis (warm starts run along it): f in Hz, passed to the task as T = 1/f
+  - key: problem.time.final
+    values: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
+    label: f (Hz)
+    transform: reciprocal
+  # opening A (m) beyond the 1.5 mm clearance, peak-to-peak at the lower incisor
+  - key: problem.point_constraints[1].amplitude
+    values: [0.005, 0.010, 0.015]
+    label: A (m)
+post:
+  command: ["{dynopt}", speech, metrics, "{dir}"]
+  creates: speech_metrics.json
+metrics:
+  - speech_metrics.json:energy.per_cycle_J
+  - speech_metrics.json:energy.per_second_W
+  - speech_metrics.json:energy.with_floor.per_cycle_J
+  - speech_metrics.json:energy.with_floor.per_second_W
+  - speech_metrics.json:energy.per_cycle_per_mm_J
+  - speech_metrics.json:terms_J.activation_heat
+  - speech_metrics.json:terms_J.maintenance_heat
+  - speech_metrics.json:terms_J.shortening_heat
+  - speech_metrics.json:terms_J.mechanical_work
+  - speech_metrics.json:group_energy_J.closers
+  - speech_metrics.json:group_energy_J.openers
+  - speech_metrics.json:group_energy_J.hyoid
+  - speech_metrics.json:excitation.peak
+  - speech_metrics.json:excitation.peak_muscle
+  - speech_metrics.json:bursts.openers.peak_drive
+  - speech_metrics.json:bursts.openers.peak_phase
+  - speech_metrics.json:bursts.closers.peak_drive
+  - speech_metrics.json:bursts.closers.peak_phase
+  - speech_metrics.json:bursts.closer_peak_lag
+  - speech_metrics.json:paths.lower_incisor.opening_mm
+  - speech_metrics.json:paths.lower_incisor.x_range_mm
+  - speech_metrics.json:paths.lower_incisor.peak_speed_mm_s
+  - speech_metrics.json:paths.hyoid.x_range_mm
+  - speech_metrics.json:paths.hyoid.y_range_mm
+  - speech_metrics.json:paths.condyle.x_range_mm
+  - time.solve_wall_s
+plots:
+  - {y: "speech_metrics.json:energy.per_cycle_J", label: "metabolic energy per cycle (J)"}
+  - {y: "speech_metrics.json:energy.per_second_W", label: "metabolic power (W)", mark_min: false}
+  - {y: "speech_metrics.json:energy.with_floor.per_cycle_J", label: "energy per cycle incl. 1 W/kg muscle floor (J)"}
+  - {y: "speech_metrics.json:bursts.openers.peak_drive", label: "opener peak drive (F0-weighted excitation)", mark_min: false}
