@@ -2,6 +2,7 @@
 /// PathSurrogate construction, the canonical term order, and the only instantiation of the
 /// evaluation templates.
 #include <cmath>
+#include <map>
 
 #include "bodies/paths/path_surrogate_impl.hpp"
 #include "engine/core/names.hpp"
@@ -16,6 +17,104 @@ int numPolynomialTerms(int n, int d) {
 }
 
 namespace {
+/// Exponent vectors of n variables with sum <= r in the nested order (variable i's exponent
+/// ascending, the variables after it varying faster), appended to out.
+void nestedOrder(int n, int r, int i, std::vector<std::uint8_t>& cur,
+                 std::vector<std::uint8_t>& out) {
+  for (int k = 0; k <= r; ++k) {
+    cur[i] = static_cast<std::uint8_t>(k);
+    if (i == n - 1) out.insert(out.end(), cur.begin(), cur.end());
+    else nestedOrder(n, r - k, i + 1, cur, out);
+  }
+}
+
+/// Chebyshev values T_k(x) and their first and second x-derivatives, per variable.
+struct ChebyshevTables {
+  double v[PathSurrogate::kMaxSpanned][PathSurrogate::kMaxDegree + 1];
+  double d1[PathSurrogate::kMaxSpanned][PathSurrogate::kMaxDegree + 1];
+  double d2[PathSurrogate::kMaxSpanned][PathSurrogate::kMaxDegree + 1];
+};
+
+/// The inner sum over variables I..N-1 and its x-derivatives (entries I.. only; Hessian upper
+/// triangle).
+template <int N>
+struct NestedSum {
+  double v;
+  double g[N];
+  double h[N][N];
+};
+
+/// Sums the terms below one exponent prefix: variables I..N-1, remaining degree r, coefficients
+/// read from c onwards (advanced past them). Compile-time levels, so that the recursion unrolls
+/// into N nested loops.
+template <int N, int I, bool kHess>
+void nestedSum(const ChebyshevTables& t, int r, const double*& c, NestedSum<N>& out) {
+  const double* tv = t.v[I];
+  const double* t1 = t.d1[I];
+  const double* t2 = t.d2[I];
+  if constexpr (I == N - 1) {
+    double v = 0.0, g = 0.0, h = 0.0;
+    for (int k = 0; k <= r; ++k) {
+      v += c[k] * tv[k];
+      g += c[k] * t1[k];
+      if constexpr (kHess) h += c[k] * t2[k];
+    }
+    c += r + 1;
+    out.v = v;
+    out.g[I] = g;
+    if constexpr (kHess) out.h[I][I] = h;
+  } else {
+    out.v = 0.0;
+    for (int j = I; j < N; ++j) {
+      out.g[j] = 0.0;
+      if constexpr (kHess)
+        for (int l = j; l < N; ++l) out.h[j][l] = 0.0;
+    }
+    NestedSum<N> in;
+    for (int k = 0; k <= r; ++k) {
+      nestedSum<N, I + 1, kHess>(t, r - k, c, in);
+      const double a = tv[k], b = t1[k];
+      out.v += a * in.v;
+      out.g[I] += b * in.v;
+      if constexpr (kHess) out.h[I][I] += t2[k] * in.v;
+      for (int j = I + 1; j < N; ++j) {
+        out.g[j] += a * in.g[j];
+        if constexpr (kHess) {
+          out.h[I][j] += b * in.g[j];
+          for (int l = j; l < N; ++l) out.h[j][l] += a * in.h[j][l];
+        }
+      }
+    }
+  }
+}
+
+/// Value, x-gradient and (kHess) x-Hessian of the whole polynomial in N variables.
+template <int N, bool kHess>
+void nestedEval(const ChebyshevTables& t, int d, const double* c, double& v, double* g,
+                double* h) {
+  NestedSum<N> s;
+  nestedSum<N, 0, kHess>(t, d, c, s);
+  v = s.v;
+  for (int i = 0; i < N; ++i) g[i] = s.g[i];
+  if constexpr (kHess)
+    for (int i = 0; i < N; ++i)
+      for (int j = i; j < N; ++j) h[i * N + j] = h[j * N + i] = s.h[i][j];
+}
+
+template <bool kHess>
+void nestedEval(int n, const ChebyshevTables& t, int d, const double* c, double& v, double* g,
+                double* h) {
+  static_assert(PathSurrogate::kMaxSpanned == 6, "one case per number of variables");
+  switch (n) {
+    case 1: return nestedEval<1, kHess>(t, d, c, v, g, h);
+    case 2: return nestedEval<2, kHess>(t, d, c, v, g, h);
+    case 3: return nestedEval<3, kHess>(t, d, c, v, g, h);
+    case 4: return nestedEval<4, kHess>(t, d, c, v, g, h);
+    case 5: return nestedEval<5, kHess>(t, d, c, v, g, h);
+    default: return nestedEval<6, kHess>(t, d, c, v, g, h);
+  }
+}
+
 /// All exponent vectors of n variables with sum exactly s, first variable descending.
 void withSum(int n, int s, int i, std::vector<std::uint8_t>& cur, std::vector<std::uint8_t>& out) {
   if (i == n - 1) {
@@ -78,12 +177,59 @@ void PathSurrogate::init() {
                      std::to_string(spec_.degree) + ", got " +
                      std::to_string(spec_.coefficients.size()));
   exponents_ = polynomialExponents(ns, spec_.degree);
+  // the same coefficients in the nested evaluation order
+  nested_coefficients_ = spec_.coefficients;
+  if (ns > 0) {
+    std::map<std::vector<std::uint8_t>, int> canonical;
+    for (int t = 0; t < num_terms_; ++t)
+      canonical[std::vector<std::uint8_t>(exponents_.begin() + t * ns,
+                                          exponents_.begin() + (t + 1) * ns)] = t;
+    std::vector<std::uint8_t> cur(ns, 0), nested;
+    nestedOrder(ns, spec_.degree, 0, cur, nested);
+    for (int t = 0; t < num_terms_; ++t)
+      nested_coefficients_[t] = spec_.coefficients[canonical.at(std::vector<std::uint8_t>(
+          nested.begin() + t * ns, nested.begin() + (t + 1) * ns))];
+  }
 }
 
-Eigen::VectorXd PathSurrogate::gather(const Eigen::VectorXd& q) const {
-  Eigen::VectorXd s(numSpanned());
-  for (int i = 0; i < numSpanned(); ++i) s(i) = q(coordinates_[i]);
-  return s;
+void PathSurrogate::lengthDerivatives(const double* q_s, double& length, double* grad,
+                                      double* hess) const {
+  const int ns = numSpanned();
+  const int d = spec_.degree;
+  if (ns == 0) {
+    length = nested_coefficients_.empty() ? 0.0 : nested_coefficients_[0];
+    return;
+  }
+  ChebyshevTables t;
+  for (int i = 0; i < ns; ++i) {
+    const double x = (q_s[i] - spec_.center[i]) / spec_.half_width[i];
+    double* v = t.v[i];
+    double* d1 = t.d1[i];
+    double* d2 = t.d2[i];
+    v[0] = 1.0;
+    d1[0] = 0.0;
+    d2[0] = 0.0;
+    if (d >= 1) {
+      v[1] = x;
+      d1[1] = 1.0;
+      d2[1] = 0.0;
+    }
+    for (int k = 1; k < d; ++k) {
+      v[k + 1] = 2.0 * x * v[k] - v[k - 1];
+      d1[k + 1] = 2.0 * v[k] + 2.0 * x * d1[k] - d1[k - 1];
+      if (hess) d2[k + 1] = 4.0 * d1[k] + 2.0 * x * d2[k] - d2[k - 1];
+    }
+  }
+  double v, g[kMaxSpanned], h[kMaxSpanned * kMaxSpanned];
+  if (hess) nestedEval<true>(ns, t, d, nested_coefficients_.data(), v, g, h);
+  else nestedEval<false>(ns, t, d, nested_coefficients_.data(), v, g, h);
+  length = v;
+  if (!grad) return;
+  for (int i = 0; i < ns; ++i) grad[i] = g[i] / spec_.half_width[i];  // d/dq = d/dx / h
+  if (hess)
+    for (int i = 0; i < ns; ++i)
+      for (int j = 0; j < ns; ++j)
+        hess[i * ns + j] = h[i * ns + j] / (spec_.half_width[i] * spec_.half_width[j]);
 }
 
 DYNOPT_PATH_SURROGATE_INSTANTIATE(, double)

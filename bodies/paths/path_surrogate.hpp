@@ -15,6 +15,13 @@
 ///
 /// Terms are ordered by total degree, then lexicographically with the first variable's
 /// exponent descending (polynomialExponents), so the terms of degree <= d' < d form a prefix.
+/// Evaluation in double uses a second, nested order instead (first variable's exponent
+/// outermost, ascending; coefficients permuted once at construction):
+/// \f$L = \sum_{\alpha_1} T_{\alpha_1}(x_1) \sum_{\alpha_2} T_{\alpha_2}(x_2) \cdots\f$, so each
+/// coefficient costs one multiply-add per output (value, gradient and Hessian entries of the
+/// innermost variable) and the outer products are shared by all terms below them. Dual
+/// evaluation applies the chain rule to that double result (L, gradient, Hessian); Dual2 uses
+/// the term-by-term product form.
 /// Outside the box the polynomial extrapolates (and quickly loses accuracy): keep the
 /// optimiser's bounds inside the fitted ranges.
 #include <cstdint>
@@ -69,6 +76,11 @@ class PathSurrogate {
   template <class T>
   void calc(const T* q_s, const T* qd_s, T* length, T* speed, T* moment_arms) const;
 
+  /// L (m), its gradient dL/dq_s (n_s values) and, if `hess` is not null, its Hessian
+  /// d2L/dq_s2 (n_s x n_s, row-major), in double by the nested scheme. `grad` may be null when
+  /// `hess` is too.
+  void lengthDerivatives(const double* q_s, double& length, double* grad, double* hess) const;
+
   /// L(q_s), m.
   template <class T>
   T length(const VectorX<T>& q_s) const;
@@ -84,9 +96,13 @@ class PathSurrogate {
 
  private:
   void init();
+  /// Term-by-term evaluation with prefix/suffix products (any scalar; used for Dual2).
+  template <class T>
+  void calcTerms(const T* q_s, const T* qd_s, T* length, T* speed, T* moment_arms) const;
   PathSurrogateSpec spec_;
   std::vector<int> coordinates_;
   std::vector<std::uint8_t> exponents_;
+  std::vector<double> nested_coefficients_;  ///< a_alpha in the nested order (see file doc)
   int num_terms_ = 0;
 };
 

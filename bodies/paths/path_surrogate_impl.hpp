@@ -1,6 +1,8 @@
 #pragma once
 /// \file path_surrogate_impl.hpp
 /// Template bodies of path_surrogate.hpp; included only by path_surrogate.cpp.
+#include <type_traits>
+
 #include "bodies/paths/path_surrogate.hpp"
 #include "engine/core/error.hpp"
 
@@ -9,6 +11,51 @@ namespace dynopt::bodies {
 template <class T>
 void PathSurrogate::calc(const T* q_s, const T* qd_s, T* length, T* speed,
                          T* moment_arms) const {
+  DYNOPT_ASSERT(speed == nullptr || qd_s != nullptr, "PathSurrogate::calc: speed needs qd_s");
+  const int ns = numSpanned();
+  const bool want_grad = speed != nullptr || moment_arms != nullptr;
+  if constexpr (std::is_same_v<T, double>) {
+    double L, g[kMaxSpanned];
+    lengthDerivatives(q_s, L, want_grad ? g : nullptr, nullptr);
+    if (length) *length = L;
+    if (moment_arms)
+      for (int i = 0; i < ns; ++i) moment_arms[i] = -g[i];
+    if (speed) {
+      double s = 0.0;
+      for (int i = 0; i < ns; ++i) s += g[i] * qd_s[i];
+      *speed = s;
+    }
+  } else if constexpr (std::is_same_v<T, Dual>) {
+    // chain rule through the double evaluation: dL = g . dq, dg = H dq
+    double qv[kMaxSpanned], L, g[kMaxSpanned], H[kMaxSpanned * kMaxSpanned];
+    for (int i = 0; i < ns; ++i) qv[i] = q_s[i].value();
+    lengthDerivatives(qv, L, g, want_grad ? H : nullptr);
+    if (length) {
+      Dual l(L);
+      for (int i = 0; i < ns; ++i) l.derivatives() += g[i] * q_s[i].derivatives();
+      *length = l;
+    }
+    if (!want_grad) return;
+    Dual gd[kMaxSpanned];
+    for (int i = 0; i < ns; ++i) {
+      gd[i] = Dual(g[i]);
+      for (int j = 0; j < ns; ++j) gd[i].derivatives() += H[i * ns + j] * q_s[j].derivatives();
+    }
+    if (moment_arms)
+      for (int i = 0; i < ns; ++i) moment_arms[i] = -gd[i];
+    if (speed) {
+      Dual s(0.0);
+      for (int i = 0; i < ns; ++i) s += gd[i] * qd_s[i];
+      *speed = s;
+    }
+  } else {
+    calcTerms<T>(q_s, qd_s, length, speed, moment_arms);
+  }
+}
+
+template <class T>
+void PathSurrogate::calcTerms(const T* q_s, const T* qd_s, T* length, T* speed,
+                              T* moment_arms) const {
   const int ns = numSpanned();
   const int d = spec_.degree;
   const bool want_grad = speed != nullptr || moment_arms != nullptr;

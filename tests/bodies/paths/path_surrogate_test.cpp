@@ -103,6 +103,60 @@ TEST(PathSurrogate, DerivativesAreExactlyConsistentWithLength) {
     }
 }
 
+TEST(PathSurrogate, NestedHessianMatchesTermByTermAndFiniteDifferences) {
+  // lengthDerivatives (nested order, double) against the term-by-term Dual2 evaluation and
+  // central differences of the gradient, for 1 to 4 spanned coordinates
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> U(-0.05, 0.05);
+  for (int ns = 1; ns <= 4; ++ns) {
+    PathSurrogateSpec s;
+    s.muscle = "poly" + std::to_string(ns);
+    std::vector<int> idx;
+    for (int i = 0; i < ns; ++i) {
+      s.coordinates.push_back(std::string(1, static_cast<char>('a' + i)));
+      s.center.push_back(0.2 * i - 0.1);
+      s.half_width.push_back(0.7 + 0.3 * i);
+      idx.push_back(i);
+    }
+    s.degree = 7 - ns;
+    for (int t = 0; t < numPolynomialTerms(ns, s.degree); ++t) s.coefficients.push_back(U(rng));
+    const PathSurrogate p(s, idx);
+    double q[4] = {0.4, -0.3, 0.9, -0.6};
+    double L, g[4], H[16];
+    p.lengthDerivatives(q, L, g, H);
+    VectorX<Dual2> q2(ns);
+    for (int i = 0; i < ns; ++i) {
+      Dual v(q[i]);
+      v.derivatives()(i) = 1.0;
+      q2(i) = Dual2(v);
+      q2(i).derivatives()(i) = Dual(1.0);
+    }
+    const Dual2 L2 = p.length<Dual2>(q2);
+    EXPECT_NEAR(L, L2.value().value(), 1e-14) << ns;
+    const double h = 1e-6;
+    for (int i = 0; i < ns; ++i) {
+      EXPECT_NEAR(g[i], L2.value().derivatives()(i), 1e-13) << ns << " " << i;
+      for (int j = 0; j < ns; ++j) {
+        EXPECT_EQ(H[i * ns + j], H[j * ns + i]);
+        EXPECT_NEAR(H[i * ns + j], L2.derivatives()(i).derivatives()(j), 1e-12) << ns;
+        double qp[4], qm[4], Lp, Lm, gp[4], gm[4];
+        std::copy(q, q + 4, qp);
+        std::copy(q, q + 4, qm);
+        qp[j] += h;
+        qm[j] -= h;
+        p.lengthDerivatives(qp, Lp, gp, nullptr);
+        p.lengthDerivatives(qm, Lm, gm, nullptr);
+        const double fd = (gp[i] - gm[i]) / (2 * h);
+        EXPECT_LE(std::abs(H[i * ns + j] - fd), 1e-6 * std::max(1.0, std::abs(fd))) << ns;
+        if (i == 0) {
+          const double fdl = (Lp - Lm) / (2 * h);
+          EXPECT_LE(std::abs(g[j] - fdl), 1e-6 * std::max(1.0, std::abs(fdl))) << ns;
+        }
+      }
+    }
+  }
+}
+
 TEST(PathFitting, FitsAKinkedThreeCoordinatePathWithinOneMillimetre) {
   const SkeletonModel m = makeGaitModel({.spline_knees = true, .non_diagonal_inertia = false,
                                          .offset_frames = false});
