@@ -8,7 +8,6 @@
 #include "bodies/metabolics/bhargava2004_metabolics.hpp"
 #include "bodies/metabolics/umberger2003_metabolics.hpp"
 #include "bodies/skeleton/skeleton_algorithms.hpp"
-#include "bodies/skeleton/skeleton_derivatives.hpp"
 #include "engine/core/names.hpp"
 
 namespace dynopt::bodies {
@@ -25,6 +24,24 @@ VariableInfo var(std::string name, std::string unit, double lo, double hi, doubl
 
 inline double der(const Dual& d, int k) { return d.derivatives().size() ? d.derivatives()(k) : 0.0; }
 }  // namespace
+
+void MusclePathModel::lengthGradientHessian(const double* q, double& length, double* grad,
+                                            double* hess) const {
+  const int k = static_cast<int>(spannedCoordinates().size());
+  Dual qd[16], L, g[16];
+  for (int cst = 0; cst == 0 || cst < k; cst += kChunk) {
+    for (int i = 0; i < k; ++i) {
+      qd[i] = Dual(q[i]);
+      if (i >= cst && i < cst + kChunk) qd[i].derivatives()(i - cst) = 1.0;
+    }
+    lengthAndGradient(qd, L, g);
+    length = L.value();
+    for (int j = 0; j < k; ++j) {
+      grad[j] = g[j].value();
+      for (int d = 0; d < kChunk && cst + d < k; ++d) hess[j * k + cst + d] = g[j].derivatives()(d);
+    }
+  }
+}
 
 // ------------------------------------------------------------------------------------------
 // Core: model data and the templated pieces of the dynamics
@@ -56,6 +73,26 @@ struct MusculoskeletalPlant::Core {
   Bhargava2004Metabolics bhargava;
   Umberger2003Metabolics umberger_model;
   double basal = 0.0;  // W
+  std::vector<int> muscle_row;  // offset of muscle m's tendon-rate row (2 + 2 k values)
+
+  /// dF~T/dt (1/s) of muscle m and its derivatives d/d(a, F~T, l^MT, v^MT) (into d[0..3]), by
+  /// forward AD over those four inputs.
+  double muscleRateDerivatives(int m, double a, double ft, double L, double Ldot,
+                               double* d) const {
+    const double in[4] = {a, ft, L, Ldot};
+    double r = 0.0;
+    for (int cst = 0; cst < 4; cst += kChunk) {
+      Dual x[4];
+      for (int i = 0; i < 4; ++i) {
+        x[i] = Dual(in[i]);
+        if (i >= cst && i < cst + kChunk) x[i].derivatives()(i - cst) = 1.0;
+      }
+      const Dual f = muscles[m].calcNormTendonForceDerivative(x[0], x[1], x[2], x[3]);
+      r = f.value();
+      for (int i = cst; i < 4 && i < cst + kChunk; ++i) d[i] = f.derivatives()(i - cst);
+    }
+    return r;
+  }
 
   int nx() const { return 2 * nq + 2 * nm; }
   int nu() const { return nm + nr + (implicit ? nq : 0); }
@@ -138,19 +175,20 @@ using Core = MusculoskeletalPlant::Core;
 
 struct DynWs final : FunctionWorkspace {
   explicit DynWs(const Core& c)
-      : sk(c.skel), skd(c.skel), fdd(c.skel), q(c.nq), v(c.nq), tau(c.nq), qdd(c.nq),
-        taud(c.nq), dtau_dq(c.nq, c.nq), dtau_dv(c.nq, c.nq), dtau_dft(c.nq, c.nm),
-        wd(c.nw()), qd_(c.nq), vd_(c.nq) {}
+      : sk(c.skel), skd(c.skel), q(c.nq), v(c.nq), tau(c.nq), qdd(c.nq), id(c.nq), taud(c.nq),
+        dtau_dq(c.nq, c.nq), dtau_dv(c.nq, c.nq), dtau_dft(c.nq, c.nm), dR_dq(c.nq, c.nq),
+        dR_dv(c.nq, c.nq), Jft(c.nq, c.nm), Mi(c.nq, c.nq), qd_(c.nq), vd_(c.nq), qddd(c.nq),
+        idd(c.nq), ftdot(c.nm), muscle_jac(c.muscle_row.back()) {}
   SkeletonWorkspace<double> sk;
   SkeletonWorkspace<Dual> skd;
-  ForwardDynamicsDerivatives fdd;
-  Eigen::VectorXd q, v, tau, qdd;
+  Eigen::VectorXd q, v, tau, qdd, id;
   VectorX<Dual> taud;
-  Eigen::MatrixXd dtau_dq, dtau_dv, dtau_dft;
-  std::vector<Dual> wd;
-  VectorX<Dual> qd_, vd_;
+  Eigen::MatrixXd dtau_dq, dtau_dv, dtau_dft;  // of tau without the contacts
+  Eigen::MatrixXd dR_dq, dR_dv;                // of ID - tau_contacts, then of dqdd or the residual
+  Eigen::MatrixXd Jft, Mi;
+  VectorX<Dual> qd_, vd_, qddd, idd;
   std::vector<double> ftdot;
-  Eigen::MatrixXd Mi;
+  std::vector<double> muscle_jac;  // rows d(dF~T/dt)/d(a, F~T, q_s, v_s), at Core::muscle_row
 };
 
 /// tau (generalised forces except the skeleton's own) and muscle rates at w, in double.
@@ -179,55 +217,94 @@ void computeForces(const Core& c, DynWs& ws, const double* w, double* ftdot) {
 }
 
 
-/// d tau / d(q, v, ft) of the passive moments and the muscles (into ws.dtau_*, zeroed first),
-/// and each muscle's row d(dF~T/dt)/d(a, ft, q_s, v_s) into muscle_jac_.
-void muscleAndPassiveJacobians(const Core& c, DynWs& ws, const double* w,
-                               std::vector<std::vector<double>>& muscle_jac_) {
-  const int nm = c.nm;
-    ws.dtau_dq.setZero();
-    ws.dtau_dv.setZero();
-    ws.dtau_dft.setZero();
-    // passive moments: analytic
-    for (const auto& l : c.limits) {
-      const double q = w[c.iq(l.coord)];
-      double dq = -l.s.stiffness;
-      if (l.s.limit_stiffness > 0.0)
-        dq += -l.s.limit_stiffness / l.s.limit_scale *
-              (std::exp((l.s.limit_lower - q) / l.s.limit_scale) +
-               std::exp((q - l.s.limit_upper) / l.s.limit_scale));
-      ws.dtau_dq(l.coord, l.coord) += dq;
-      ws.dtau_dv(l.coord, l.coord) += -l.s.damping;
+/// Reserve, passive and muscle generalised forces into ws.tau (overwritten; the contacts are
+/// not included) and their derivatives d tau/d(q, v, F~T) into ws.dtau_* (overwritten); muscle
+/// rates dF~T/dt into ftdot and their rows d(dF~T/dt)/d(a, F~T, q_s, v_s) into ws.muscle_jac.
+/// Each muscle: AD over (a, F~T, l, dl/dt) chained with the path's gradient g and Hessian H,
+/// d(dl/dt)/dq_s = H v_s, d(dl/dt)/dv_s = g; tau_s = -g F0 F~T.
+void forcesAndJacobians(const Core& c, DynWs& ws, const double* w, double* ftdot) {
+  for (int i = 0; i < c.nq; ++i) {
+    ws.q[i] = w[c.iq(i)];
+    ws.v[i] = w[c.iv(i)];
+  }
+  ws.tau.setZero();
+  ws.dtau_dq.setZero();
+  ws.dtau_dv.setZero();
+  ws.dtau_dft.setZero();
+  for (int k = 0; k < c.nr; ++k) ws.tau[c.reserve_coord[k]] += c.reserve_scale * w[c.ir(k)];
+  // passive moments: analytic
+  c.addPassive(w, ws.tau.data());
+  for (const auto& l : c.limits) {
+    const double q = w[c.iq(l.coord)];
+    double dq = -l.s.stiffness;
+    if (l.s.limit_stiffness > 0.0)
+      dq += -l.s.limit_stiffness / l.s.limit_scale *
+            (std::exp((l.s.limit_lower - q) / l.s.limit_scale) +
+             std::exp((q - l.s.limit_upper) / l.s.limit_scale));
+    ws.dtau_dq(l.coord, l.coord) += dq;
+    ws.dtau_dv(l.coord, l.coord) += -l.s.damping;
+  }
+  double qs[16], vs[16], g[16], H[256], dm[4];
+  for (int m = 0; m < c.nm; ++m) {
+    const auto& sp = c.paths[m]->spannedCoordinates();
+    const int k = static_cast<int>(sp.size());
+    for (int j = 0; j < k; ++j) {
+      qs[j] = ws.q[sp[j]];
+      vs[j] = ws.v[sp[j]];
     }
-    // muscles: AD over (a, ft, q_s, v_s) per muscle; rows of dF~T/dt written later
-    muscle_jac_.assign(nm, {});
-    for (int m = 0; m < nm; ++m) {
-      const auto& sp = c.paths[m]->spannedCoordinates();
-      const int k = static_cast<int>(sp.size());
-      const int n = 2 + 2 * k;
-      std::vector<double>& row = muscle_jac_[m];  // d ftdot / d (a, ft, q_s, v_s)
-      row.assign(n, 0.0);
-      Dual in[2 + 32], ts[16];
-      for (int cst = 0; cst < n; cst += kChunk) {
-        const double vals[2] = {w[c.ia(m)], w[c.ift(m)]};
-        for (int i = 0; i < n; ++i) {
-          const double val = i < 2 ? vals[i] : (i < 2 + k ? w[c.iq(sp[i - 2])] : w[c.iv(sp[i - 2 - k])]);
-          in[i] = Dual(val);
-          in[i].derivatives().setZero();
-          if (i >= cst && i < cst + kChunk) in[i].derivatives()(i - cst) = 1.0;
-        }
-        const Dual fd = c.muscleLocal(m, in[0], in[1], in + 2, in + 2 + k, ts);
-        for (int d = 0; d < kChunk && cst + d < n; ++d) {
-          const int i = cst + d;
-          row[i] = der(fd, d);
-          for (int j = 0; j < k; ++j) {
-            const double g = der(ts[j], d);
-            if (i == 1) ws.dtau_dft(sp[j], m) += g;
-            else if (i >= 2 && i < 2 + k) ws.dtau_dq(sp[j], sp[i - 2]) += g;
-            else if (i >= 2 + k) ws.dtau_dv(sp[j], sp[i - 2 - k]) += g;
-          }
-        }
+    double L;
+    c.paths[m]->lengthGradientHessian(qs, L, g, H);
+    double Ldot = 0.0;
+    for (int j = 0; j < k; ++j) Ldot += g[j] * vs[j];
+    const double ft = w[c.ift(m)];
+    ftdot[m] = c.muscleRateDerivatives(m, w[c.ia(m)], ft, L, Ldot, dm);
+    double* row = ws.muscle_jac.data() + c.muscle_row[m];
+    row[0] = dm[0];
+    row[1] = dm[1];
+    const double F0 = c.muscles[m].parameters().max_isometric_force;
+    for (int j = 0; j < k; ++j) {
+      double Hv = 0.0;
+      for (int i = 0; i < k; ++i) {
+        Hv += H[j * k + i] * vs[i];
+        ws.dtau_dq(sp[j], sp[i]) -= F0 * ft * H[j * k + i];
+      }
+      row[2 + j] = dm[2] * g[j] + dm[3] * Hv;
+      row[2 + k + j] = dm[3] * g[j];
+      ws.tau[sp[j]] -= g[j] * (F0 * ft);
+      ws.dtau_dft(sp[j], m) -= g[j] * F0;
+    }
+  }
+}
+
+/// d/d(q, v) of R = ID(q, v, qdd) - tau_contacts(q, v) at fixed qdd and (ws.q, ws.v), by
+/// chunked AD (the contacts reuse the kinematics of the inverse dynamics), into ws.dR_dq and
+/// ws.dR_dv (overwritten).
+void residualJacobians(const Core& c, DynWs& ws, const Eigen::VectorXd& qdd) {
+  const int nq = c.nq;
+  for (int i = 0; i < nq; ++i) ws.qddd[i] = Dual(qdd[i]);
+  for (int cst = 0; cst < 2 * nq; cst += kChunk) {
+    for (int i = 0; i < nq; ++i) {
+      ws.qd_[i] = Dual(ws.q[i]);
+      ws.vd_[i] = Dual(ws.v[i]);
+      ws.taud[i] = Dual(0.0);
+    }
+    for (int d = 0; d < kChunk && cst + d < 2 * nq; ++d) {
+      const int i = cst + d;
+      if (i < nq) ws.qd_[i].derivatives()(d) = 1.0;
+      else ws.vd_[i - nq].derivatives()(d) = 1.0;
+    }
+    inverseDynamics(c.skel, ws.skd, InVector<Dual>(ws.qd_), InVector<Dual>(ws.vd_),
+                    InVector<Dual>(ws.qddd), OutVector<Dual>(ws.idd));
+    if (c.nc > 0) c.addContacts(ws.skd, ws.taud);
+    for (int d = 0; d < kChunk && cst + d < 2 * nq; ++d) {
+      const int i = cst + d;
+      for (int r = 0; r < nq; ++r) {
+        const double g = der(ws.idd[r], d) - der(ws.taud[r], d);
+        if (i < nq) ws.dR_dq(r, i) = g;
+        else ws.dR_dv(r, i - nq) = g;
       }
     }
+  }
 }
 
 class Dynamics final : public PointFunction {
@@ -288,56 +365,39 @@ class Dynamics final : public PointFunction {
     auto& ws = static_cast<DynWs&>(*b);
     const Core& c = *c_;
     const int nq = c.nq, nm = c.nm;
-    forces(ws, w, y + 2 * nq + nm);
+    forcesAndJacobians(c, ws, w, y + 2 * nq + nm);
     for (int i = 0; i < nq; ++i) y[i] = w[c.iv(i)];
-    muscleAndPassiveJacobians(c, ws, w, muscle_jac_);
-    // contacts: chunked AD over (q, v)
-    if (c.nc > 0) {
-      for (int cst = 0; cst < 2 * nq; cst += kChunk) {
-        for (int i = 0; i < nq; ++i) {
-          ws.qd_[i] = Dual(ws.q[i]);
-          ws.qd_[i].derivatives().setZero();
-          ws.vd_[i] = Dual(ws.v[i]);
-          ws.vd_[i].derivatives().setZero();
-        }
-        for (int d = 0; d < kChunk && cst + d < 2 * nq; ++d) {
-          const int i = cst + d;
-          if (i < nq) ws.qd_[i].derivatives()(d) = 1.0;
-          else ws.vd_[i - nq].derivatives()(d) = 1.0;
-        }
-        forwardKinematics(c.skel, ws.skd, InVector<Dual>(ws.qd_), InVector<Dual>(ws.vd_));
-        for (int i = 0; i < nq; ++i) {
-          ws.taud[i] = Dual(0.0);
-          ws.taud[i].derivatives().setZero();
-        }
-        c.addContacts(ws.skd, ws.taud);
-        for (int d = 0; d < kChunk && cst + d < 2 * nq; ++d) {
-          const int i = cst + d;
-          for (int r = 0; r < nq; ++r) {
-            const double g = der(ws.taud[r], d);
-            if (i < nq) ws.dtau_dq(r, i) += g;
-            else ws.dtau_dv(r, i - nq) += g;
-          }
-        }
-      }
-    }
-    // skeleton
     size_t s = 0;
     for (int i = 0; i < nq; ++i) jac[s++] = 1.0;  // dq/dt = v
     if (!c.implicit) {
-      ws.fdd.compute(ws.q, ws.v, ws.tau);
-      const Eigen::MatrixXd& Mi = ws.fdd.dqdd_dtau();
-      ws.Mi.noalias() = Mi * ws.dtau_dq;
-      const Eigen::MatrixXd Jq = ws.fdd.dqdd_dq() + ws.Mi;
-      ws.Mi.noalias() = Mi * ws.dtau_dv;
-      const Eigen::MatrixXd Jv = ws.fdd.dqdd_dqd() + ws.Mi;
-      const Eigen::MatrixXd Jft = Mi * ws.dtau_dft;
+      // qdd = M^-1 (tau - h): d qdd/dx = M^-1 (d tau/dx - dR/dx) with R = ID - tau_contacts at
+      // the fixed qdd
+      if (c.nc > 0) {
+        forwardKinematics(c.skel, ws.sk, InVector<double>(ws.q), InVector<double>(ws.v));
+        c.addContacts(ws.sk, ws.tau);
+      }
+      forwardDynamics(c.skel, ws.sk, InVector<double>(ws.q), InVector<double>(ws.v),
+                      InVector<double>(ws.tau), OutVector<double>(ws.qdd));
+      residualJacobians(c, ws, ws.qdd);
+      ws.dR_dq = ws.dtau_dq - ws.dR_dq;
+      ws.dR_dv = ws.dtau_dv - ws.dR_dv;
+      for (int j = 0; j < nq; ++j) {
+        solveMassMatrix(c.skel, ws.sk, OutVector<double>(ws.dR_dq.col(j)));
+        solveMassMatrix(c.skel, ws.sk, OutVector<double>(ws.dR_dv.col(j)));
+      }
+      ws.Mi.setIdentity();
+      for (int j = 0; j < nq; ++j) solveMassMatrix(c.skel, ws.sk, OutVector<double>(ws.Mi.col(j)));
+      // d tau/d F~T is non-zero on the spanned coordinates only
+      ws.Jft.setZero();
+      for (int m = 0; m < nm; ++m)
+        for (int j : c.paths[m]->spannedCoordinates())
+          ws.Jft.col(m) += ws.Mi.col(j) * ws.dtau_dft(j, m);
       for (int i = 0; i < nq; ++i) {
-        y[nq + i] = ws.fdd.qdd()[i];
-        for (int j = 0; j < nq; ++j) jac[s++] = Jq(i, j);
-        for (int j = 0; j < nq; ++j) jac[s++] = Jv(i, j);
-        for (int m = 0; m < nm; ++m) jac[s++] = Jft(i, m);
-        for (int k = 0; k < c.nr; ++k) jac[s++] = Mi(i, c.reserve_coord[k]) * c.reserve_scale;
+        y[nq + i] = ws.qdd[i];
+        for (int j = 0; j < nq; ++j) jac[s++] = ws.dR_dq(i, j);
+        for (int j = 0; j < nq; ++j) jac[s++] = ws.dR_dv(i, j);
+        for (int m = 0; m < nm; ++m) jac[s++] = ws.Jft(i, m);
+        for (int k = 0; k < c.nr; ++k) jac[s++] = ws.Mi(i, c.reserve_coord[k]) * c.reserve_scale;
       }
     } else {
       for (int i = 0; i < nq; ++i) {
@@ -358,12 +418,10 @@ class Dynamics final : public PointFunction {
       jac[s++] = der(r, 1);
     }
     // tendon dynamics rows: (a, ft, q_s, v_s), as in the pattern
-    for (int m = 0; m < nm; ++m)
-      for (double v : muscle_jac_[m]) jac[s++] = v;
+    for (double v : ws.muscle_jac) jac[s++] = v;
   }
 
   std::shared_ptr<const Core> c_;
-  mutable std::vector<std::vector<double>> muscle_jac_;
 };
 
 
@@ -392,13 +450,11 @@ class ImplicitResidual final : public PointFunction {
   void doEval(FunctionWorkspace* b, const double* w, double* y) const override {
     auto& ws = static_cast<DynWs&>(*b);
     const Core& c = *c_;
-    std::vector<double> ftdot(c.nm);
-    computeForces(c, ws, w, ftdot.data());
-    Eigen::VectorXd qdd(c.nq), id(c.nq);
-    for (int i = 0; i < c.nq; ++i) qdd[i] = w[c.iqdd(i)];
+    computeForces(c, ws, w, ws.ftdot.data());
+    for (int i = 0; i < c.nq; ++i) ws.qdd[i] = w[c.iqdd(i)];
     inverseDynamics(c.skel, ws.sk, InVector<double>(ws.q), InVector<double>(ws.v),
-                    InVector<double>(qdd), OutVector<double>(id));
-    for (int i = 0; i < c.nq; ++i) y[i] = id[i] - ws.tau[i];
+                    InVector<double>(ws.qdd), OutVector<double>(ws.id));
+    for (int i = 0; i < c.nq; ++i) y[i] = ws.id[i] - ws.tau[i];
   }
   void doEvalJacobian(FunctionWorkspace* b, const double* w, double* y,
                       double* jac) const override {
@@ -406,40 +462,14 @@ class ImplicitResidual final : public PointFunction {
     const Core& c = *c_;
     const int nq = c.nq;
     doEval(b, w, y);
-    muscleAndPassiveJacobians(c, ws, w, rows_);
-    Eigen::MatrixXd dR_dq = -ws.dtau_dq, dR_dv = -ws.dtau_dv;
-    VectorX<Dual> qddd(nq), idd(nq);
-    for (int i = 0; i < nq; ++i) {
-      qddd[i] = Dual(w[c.iqdd(i)]);
-      qddd[i].derivatives().setZero();
-    }
-    for (int cst = 0; cst < 2 * nq; cst += kChunk) {
-      for (int i = 0; i < nq; ++i) {
-        ws.qd_[i] = Dual(ws.q[i]);
-        ws.qd_[i].derivatives().setZero();
-        ws.vd_[i] = Dual(ws.v[i]);
-        ws.vd_[i].derivatives().setZero();
-        ws.taud[i] = Dual(0.0);
-        ws.taud[i].derivatives().setZero();
-      }
-      for (int d = 0; d < kChunk && cst + d < 2 * nq; ++d) {
-        const int i = cst + d;
-        if (i < nq) ws.qd_[i].derivatives()(d) = 1.0;
-        else ws.vd_[i - nq].derivatives()(d) = 1.0;
-      }
-      inverseDynamics(c.skel, ws.skd, InVector<Dual>(ws.qd_), InVector<Dual>(ws.vd_),
-                      InVector<Dual>(qddd), OutVector<Dual>(idd));
-      if (c.nc > 0) c.addContacts(ws.skd, ws.taud);
-      for (int d = 0; d < kChunk && cst + d < 2 * nq; ++d) {
-        const int i = cst + d;
-        for (int r = 0; r < nq; ++r) {
-          const double g = der(idd[r], d) - der(ws.taud[r], d);
-          if (i < nq) dR_dq(r, i) += g;
-          else dR_dv(r, i - nq) += g;
-        }
-      }
-    }
-    Eigen::MatrixXd M(nq, nq);
+    forcesAndJacobians(c, ws, w, ws.ftdot.data());
+    for (int i = 0; i < nq; ++i) ws.qdd[i] = w[c.iqdd(i)];
+    residualJacobians(c, ws, ws.qdd);
+    Eigen::MatrixXd& dR_dq = ws.dR_dq;
+    Eigen::MatrixXd& dR_dv = ws.dR_dv;
+    dR_dq -= ws.dtau_dq;
+    dR_dv -= ws.dtau_dv;
+    Eigen::MatrixXd& M = ws.Mi;
     massMatrix(c.skel, ws.sk, InVector<double>(ws.q), OutMatrix<double>(M));
     size_t s = 0;
     for (int i = 0; i < nq; ++i) {
@@ -451,7 +481,6 @@ class ImplicitResidual final : public PointFunction {
     }
   }
   std::shared_ptr<const Core> c_;
-  mutable std::vector<std::vector<double>> rows_;
 };
 }  // namespace
 
@@ -484,6 +513,10 @@ MusculoskeletalPlant::MusculoskeletalPlant(const ModelDescription& model,
         model.metabolics.muscle_density));
   }
   c->paths = std::move(paths);
+  c->muscle_row.assign(1, 0);
+  for (int m = 0; m < c->nm; ++m)
+    c->muscle_row.push_back(c->muscle_row.back() +
+                            2 + 2 * static_cast<int>(c->paths[m]->spannedCoordinates().size()));
   std::map<std::string, int> group_index;
   for (const auto& cs : model.contacts) {
     c->contacts.emplace_back(cs.parameters);

@@ -15,8 +15,9 @@
 ///
 /// Derivatives (exact, first order): the skeleton block by \f$\partial \ddot q / \partial x =
 /// M^{-1}(\partial\tau/\partial x - \partial ID/\partial x|_{\ddot q})\f$ with chunked AD of
-/// the inverse dynamics; muscles by AD over each muscle's own small input
-/// (a, F~T, spanned q and v); contacts by chunked AD over (q, v). No exact Hessian: use the
+/// the inverse dynamics, the contact forces in the same AD passes (they share the kinematics);
+/// muscles by AD over each muscle's own four inputs (a, F~T, l^MT, v^MT), chained with the
+/// path's gradient and Hessian (\f$v^{MT} = \nabla l \cdot \dot q_s\f$). No exact Hessian: use the
 /// limited-memory Hessian with this plant (as Moco and PredSim do for gait).
 ///
 /// Implicit multibody option (Falisse et al. 2019): accelerations become controls
@@ -45,6 +46,12 @@ class MusclePathModel {
   /// Length (m) and its gradient (m per rad or m/m) with respect to the spanned coordinates.
   virtual void lengthAndGradient(const double* q_spanned, double& length, double* grad) const = 0;
   virtual void lengthAndGradient(const Dual* q_spanned, Dual& length, Dual* grad) const = 0;
+  /// Length (m), gradient and Hessian (k x k, row-major; m per rad^2, m per rad m or 1/m)
+  /// with respect to the k spanned coordinates, in double: the plant's Jacobian needs the
+  /// Hessian for \f$\partial \dot l / \partial q = H \dot q\f$ and \f$\partial (r F) / \partial q\f$.
+  /// The default differentiates the Dual lengthAndGradient (kChunk directions per pass).
+  virtual void lengthGradientHessian(const double* q_spanned, double& length, double* grad,
+                                     double* hess) const;
 };
 using MusclePathPtr = std::shared_ptr<const MusclePathModel>;
 

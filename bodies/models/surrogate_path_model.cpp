@@ -17,6 +17,11 @@ void SurrogatePathModel::lengthAndGradient(const Dual* q, Dual& length, Dual* gr
   for (int i = 0; i < surrogate_.numSpanned(); ++i) grad[i] = -grad[i];
 }
 
+void SurrogatePathModel::lengthGradientHessian(const double* q, double& length, double* grad,
+                                               double* hess) const {
+  surrogate_.lengthDerivatives(q, length, grad, hess);
+}
+
 std::vector<MusclePathPtr> makeSurrogatePathModels(const ModelDescription& model,
                                                    const SkeletonModel& skeleton) {
   std::vector<MusclePathPtr> out;

@@ -9,7 +9,8 @@
 namespace dynopt::bodies {
 
 /// Length L (m) and gradient dL/dq_s (m/rad or m/m) of one muscle from its PathSurrogate; the
-/// gradient is the exact derivative of the polynomial (moment arms r = -dL/dq_s).
+/// gradient and Hessian are the exact derivatives of the polynomial (moment arms
+/// r = -dL/dq_s).
 class SurrogatePathModel final : public MusclePathModel {
  public:
   explicit SurrogatePathModel(PathSurrogate surrogate) : surrogate_(std::move(surrogate)) {}
@@ -18,6 +19,8 @@ class SurrogatePathModel final : public MusclePathModel {
   }
   void lengthAndGradient(const double* q_spanned, double& length, double* grad) const override;
   void lengthAndGradient(const Dual* q_spanned, Dual& length, Dual* grad) const override;
+  void lengthGradientHessian(const double* q_spanned, double& length, double* grad,
+                             double* hess) const override;
   const PathSurrogate& surrogate() const { return surrogate_; }
 
  private:
