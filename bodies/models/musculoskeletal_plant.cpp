@@ -191,7 +191,8 @@ struct DynWs final : FunctionWorkspace {
   std::vector<double> muscle_jac;  // rows d(dF~T/dt)/d(a, F~T, q_s, v_s), at Core::muscle_row
 };
 
-/// tau (generalised forces except the skeleton's own) and muscle rates at w, in double.
+/// tau (generalised forces except the skeleton's own) and muscle rates at w, in double; leaves
+/// the kinematics at (q, v) in ws.sk (for the forward dynamics).
 void computeForces(const Core& c, DynWs& ws, const double* w, double* ftdot) {
   for (int i = 0; i < c.nq; ++i) {
     ws.q[i] = w[c.iq(i)];
@@ -210,10 +211,8 @@ void computeForces(const Core& c, DynWs& ws, const double* w, double* ftdot) {
     ftdot[m] = c.muscleLocal(m, w[c.ia(m)], w[c.ift(m)], qs, vs, ts);
     for (size_t j = 0; j < sp.size(); ++j) ws.tau[sp[j]] += ts[j];
   }
-  if (c.nc > 0) {
-    forwardKinematics(c.skel, ws.sk, InVector<double>(ws.q), InVector<double>(ws.v));
-    c.addContacts(ws.sk, ws.tau);
-  }
+  forwardKinematics(c.skel, ws.sk, InVector<double>(ws.q), InVector<double>(ws.v));
+  if (c.nc > 0) c.addContacts(ws.sk, ws.tau);
 }
 
 
@@ -350,8 +349,8 @@ class Dynamics final : public PointFunction {
     forces(ws, w, y + 2 * c.nq + c.nm);
     for (int i = 0; i < c.nq; ++i) y[i] = w[c.iv(i)];
     if (!c.implicit) {
-      forwardDynamics(c.skel, ws.sk, InVector<double>(ws.q), InVector<double>(ws.v),
-                      InVector<double>(ws.tau), OutVector<double>(ws.qdd));
+      // at the kinematics computeForces left in ws.sk
+      forwardDynamics(c.skel, ws.sk, InVector<double>(ws.tau), OutVector<double>(ws.qdd));
       for (int i = 0; i < c.nq; ++i) y[c.nq + i] = ws.qdd[i];
     } else {
       for (int i = 0; i < c.nq; ++i) y[c.nq + i] = w[c.iqdd(i)];
@@ -372,12 +371,9 @@ class Dynamics final : public PointFunction {
     if (!c.implicit) {
       // qdd = M^-1 (tau - h): d qdd/dx = M^-1 (d tau/dx - dR/dx) with R = ID - tau_contacts at
       // the fixed qdd
-      if (c.nc > 0) {
-        forwardKinematics(c.skel, ws.sk, InVector<double>(ws.q), InVector<double>(ws.v));
-        c.addContacts(ws.sk, ws.tau);
-      }
-      forwardDynamics(c.skel, ws.sk, InVector<double>(ws.q), InVector<double>(ws.v),
-                      InVector<double>(ws.tau), OutVector<double>(ws.qdd));
+      forwardKinematics(c.skel, ws.sk, InVector<double>(ws.q), InVector<double>(ws.v));
+      if (c.nc > 0) c.addContacts(ws.sk, ws.tau);
+      forwardDynamics(c.skel, ws.sk, InVector<double>(ws.tau), OutVector<double>(ws.qdd));
       residualJacobians(c, ws, ws.qdd);
       ws.dR_dq = ws.dtau_dq - ws.dR_dq;
       ws.dR_dv = ws.dtau_dv - ws.dR_dv;

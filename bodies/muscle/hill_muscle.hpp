@@ -165,8 +165,16 @@ class HillMuscle {
   double calcIsometricEquilibriumNormTendonForce(double activation, double mt_length) const;
 
  private:
+  /// Lengths, pennation and force-length multipliers; the pennation angle itself (an acos)
+  /// only if `with_angle` (the rates need just its cosine).
   template <class T>
-  void calcLengths(const T& norm_tendon_force, const T& mt_length, MuscleOutputs<T>& out) const;
+  void calcLengths(const T& norm_tendon_force, const T& mt_length, MuscleOutputs<T>& out,
+                   bool with_angle = true) const;
+  /// Explicit form after calcLengths: solves for the normalised fibre velocity (returned) and
+  /// sets out.tendon_velocity and out.norm_tendon_force_derivative.
+  template <class T>
+  T calcExplicitRate(const T& activation, const T& norm_tendon_force, const T& mt_velocity,
+                     MuscleOutputs<T>& out) const;
   template <class T>
   void calcForces(const T& activation, const T& norm_fiber_velocity, const T& mt_velocity,
                   MuscleOutputs<T>& out) const;

@@ -28,7 +28,8 @@ double solveNormFiberVelocity(double A, double P, double beta, double R);
 }  // namespace detail
 
 template <class T>
-void HillMuscle::calcLengths(const T& ft, const T& lmt, MuscleOutputs<T>& o) const {
+void HillMuscle::calcLengths(const T& ft, const T& lmt, MuscleOutputs<T>& o,
+                             bool with_angle) const {
   using std::acos;
   using std::sqrt;
   o.norm_tendon_force = ft;
@@ -39,7 +40,7 @@ void HillMuscle::calcLengths(const T& ft, const T& lmt, MuscleOutputs<T>& o) con
   if (height_ > 0.0) {
     o.fiber_length = sqrt(height_ * height_ + projected * projected);
     o.cos_pennation = projected / o.fiber_length;
-    o.pennation_angle = acos(o.cos_pennation);
+    if (with_angle) o.pennation_angle = acos(o.cos_pennation);
   } else {
     o.fiber_length = projected;
     o.cos_pennation = T(1.0);
@@ -71,10 +72,7 @@ void HillMuscle::calcForces(const T& a, const T& v, const T& vmt, MuscleOutputs<
 }
 
 template <class T>
-MuscleOutputs<T> HillMuscle::calcExplicit(const T& a, const T& ft, const T& lmt,
-                                          const T& vmt) const {
-  MuscleOutputs<T> o;
-  calcLengths(ft, lmt, o);
+T HillMuscle::calcExplicitRate(const T& a, const T& ft, const T& vmt, MuscleOutputs<T>& o) const {
   const double beta = parameters_.fiber_damping;
   const T A = a * o.active_force_length_multiplier;
   const T& P = o.passive_force_multiplier;
@@ -89,6 +87,15 @@ MuscleOutputs<T> HillMuscle::calcExplicit(const T& a, const T& ft, const T& lmt,
   o.tendon_velocity = vmt - (vmax_ * v) / o.cos_pennation;
   o.norm_tendon_force_derivative =
       tendon_.stiffnessAtForce(ft) * o.tendon_velocity / parameters_.tendon_slack_length;
+  return v;
+}
+
+template <class T>
+MuscleOutputs<T> HillMuscle::calcExplicit(const T& a, const T& ft, const T& lmt,
+                                          const T& vmt) const {
+  MuscleOutputs<T> o;
+  calcLengths(ft, lmt, o);
+  const T v = calcExplicitRate(a, ft, vmt, o);
   calcForces(a, v, vmt, o);
   return o;
 }
@@ -109,7 +116,11 @@ MuscleOutputs<T> HillMuscle::calcImplicit(const T& a, const T& ft, const T& dft,
 template <class T>
 T HillMuscle::calcNormTendonForceDerivative(const T& a, const T& ft, const T& lmt,
                                             const T& vmt) const {
-  return calcExplicit(a, ft, lmt, vmt).norm_tendon_force_derivative;
+  // the rate alone: no pennation angle, no forces and powers
+  MuscleOutputs<T> o;
+  calcLengths(ft, lmt, o, false);
+  calcExplicitRate(a, ft, vmt, o);
+  return o.norm_tendon_force_derivative;
 }
 
 template <class T>

@@ -99,6 +99,11 @@ template <class T>
 void forwardDynamics(const SkeletonModel& model, SkeletonWorkspace<T>& ws, const InVector<T>& q,
                      const InVector<T>& qd, const InVector<T>& tau, OutVector<T> qdd,
                      const BodyForces<T>* external = nullptr);
+/// Same at the kinematics already in ws (forwardKinematics with velocities, level 2), e.g.
+/// after computing contact forces there: skips the repeated kinematics pass.
+template <class T>
+void forwardDynamics(const SkeletonModel& model, SkeletonWorkspace<T>& ws, const InVector<T>& tau,
+                     OutVector<T> qdd, const BodyForces<T>* external = nullptr);
 /// Overwrites x with \f$ M^{-1} x \f$ using the factor of the last forwardDynamics call.
 template <class T>
 void solveMassMatrix(const SkeletonModel& model, const SkeletonWorkspace<T>& ws, OutVector<T> x);
@@ -146,6 +151,9 @@ Vector3<T> pointVelocity(const SkeletonWorkspace<T>& ws, int b, const Eigen::Vec
                                      const InVector<T>&, OutMatrix<T>);                          \
   PREFIX template void forwardDynamics<T>(const SkeletonModel&, SkeletonWorkspace<T>&,           \
                                           const InVector<T>&, const InVector<T>&,                \
+                                          const InVector<T>&, OutVector<T>,                      \
+                                          const BodyForces<T>*);                                 \
+  PREFIX template void forwardDynamics<T>(const SkeletonModel&, SkeletonWorkspace<T>&,           \
                                           const InVector<T>&, OutVector<T>,                      \
                                           const BodyForces<T>*);                                 \
   PREFIX template void solveMassMatrix<T>(const SkeletonModel&, const SkeletonWorkspace<T>&,     \

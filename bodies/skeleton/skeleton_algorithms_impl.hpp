@@ -462,6 +462,15 @@ void forwardDynamics(const SkeletonModel& model, SkeletonWorkspace<T>& ws, const
   DYNOPT_ASSERT(tau.size() == model.numCoordinates() && qdd.size() == model.numCoordinates(),
                 "forwardDynamics: tau or qdd has the wrong size");
   forwardKinematics(model, ws, q, qd);
+  forwardDynamics(model, ws, tau, qdd, external);
+}
+
+template <class T>
+void forwardDynamics(const SkeletonModel& model, SkeletonWorkspace<T>& ws, const InVector<T>& tau,
+                     OutVector<T> qdd, const BodyForces<T>* external) {
+  DYNOPT_ASSERT(tau.size() == model.numCoordinates() && qdd.size() == model.numCoordinates(),
+                "forwardDynamics: tau or qdd has the wrong size");
+  DYNOPT_ASSERT(ws.level >= 2, "forwardDynamics: call forwardKinematics with velocities first");
   skeleton_detail::rneaPass<T>(model, ws, nullptr, external, ws.h);
   skeleton_detail::crbaPass<T>(model, ws, ws.LD);
   skeleton_detail::ltdlFactor(model, ws.LD);

@@ -5,7 +5,8 @@
 ///  - the dynamics xdot = f(w) (targets: <= 20 us) and its sparse Jacobian (<= 500 us);
 ///  - the metabolic_rate output (Bhargava 2004, summed over the muscles) and its Jacobian;
 ///  - for orientation, parts of the dynamics: the 54 path surrogates (length and gradient, in
-///    double and in Dual) and the skeleton's forward dynamics alone.
+///    double and in Dual), the 54 muscles' tendon-force rates, the kinematics with the contact
+///    forces, and the skeleton's forward dynamics alone.
 /// The nodes are standing-like states (default pose lowered 1 mm into the ground, small
 /// velocities, varied activations and excitations, tendon forces near equilibrium); each sample
 /// times a fixed number of evaluations cycling through `kStates` nodes. Usage:
@@ -158,6 +159,50 @@ int main(int argc, char** argv) {
              acc += L.value() + gd[0].derivatives()(0);
            }
            g_sink = g_sink + acc;
+         }), 0.0);
+  std::vector<bodies::HillMuscle> muscles;
+  for (const auto& ms : s.model.muscles) muscles.emplace_back(ms.parameters);
+  std::vector<std::vector<double>> lengths(kStates, std::vector<double>(2 * nm));
+  for (int k = 0; k < kStates; ++k)
+    for (int m = 0; m < nm; ++m) {
+      const auto& sp = s.paths[m]->spannedCoordinates();
+      for (size_t j = 0; j < sp.size(); ++j) qs[j] = nodes[k][pl.x(sp[j])];
+      double L = 0.0, Ld = 0.0;
+      s.paths[m]->lengthAndGradient(qs, L, g);
+      for (size_t j = 0; j < sp.size(); ++j) Ld += g[j] * nodes[k][pl.x(nq + sp[j])];
+      lengths[k][2 * m] = L;
+      lengths[k][2 * m + 1] = Ld;
+    }
+  report("  muscle tendon-force rates (double)", time(2000, [&](int k) {
+           double acc = 0.0;
+           for (int m = 0; m < nm; ++m)
+             acc += muscles[m].calcNormTendonForceDerivative(
+                 nodes[k][pl.x(2 * nq + m)], nodes[k][pl.x(2 * nq + nm + m)], lengths[k][2 * m],
+                 lengths[k][2 * m + 1]);
+           g_sink = g_sink + acc;
+         }), 0.0);
+  std::vector<bodies::GroundContact> contacts;
+  std::vector<int> contact_body;
+  for (const auto& cs : s.model.contacts) {
+    contacts.emplace_back(cs.parameters);
+    contact_body.push_back(s.skeleton.bodyIndex(cs.body));
+  }
+  bodies::SkeletonWorkspace<double> cw(s.skeleton);
+  Eigen::VectorXd qc(nq), vc(nq), tc(nq);
+  report("  kinematics and contact forces (double)", time(2000, [&](int k) {
+           for (int j = 0; j < nq; ++j) qc[j] = nodes[k][pl.x(j)], vc[j] = nodes[k][pl.x(nq + j)];
+           tc.setZero();
+           bodies::forwardKinematics(s.skeleton, cw, bodies::InVector<double>(qc),
+                                     bodies::InVector<double>(vc));
+           for (size_t c = 0; c < contacts.size(); ++c) {
+             const Eigen::Vector3d lp = s.model.contacts[c].location;
+             const Eigen::Vector3d p = bodies::pointPosition(cw, contact_body[c], lp);
+             const Eigen::Vector3d v = bodies::pointVelocity(cw, contact_body[c], lp);
+             const Eigen::Vector3d F = contacts[c].calcForce(p, v);
+             bodies::generalizedForceFromPointForce(s.skeleton, cw, contact_body[c], p, F,
+                                                    bodies::OutVector<double>(tc));
+           }
+           g_sink = g_sink + tc[0];
          }), 0.0);
   bodies::SkeletonWorkspace<double> sw(s.skeleton);
   Eigen::VectorXd qv(nq), vv(nq), tau = Eigen::VectorXd::Zero(nq), qdd(nq);

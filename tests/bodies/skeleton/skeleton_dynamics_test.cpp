@@ -29,6 +29,13 @@ TEST_P(GaitModels, RneaCrbaAndForwardDynamicsAgree) {
     EXPECT_GT(Eigen::SelfAdjointEigenSolver<MatrixXd>(M).eigenvalues().minCoeff(), 0.0);
     biasForces(m, ws, s.q, s.qd, h);
     forwardDynamics(m, ws, s.q, s.qd, s.tau, qdd);
+    {  // the overload at the kinematics already in the workspace gives the same qdd
+      SkeletonWorkspace<double> ws2(m);
+      VectorXd qdd2(n);
+      forwardKinematics(m, ws2, s.q, s.qd);
+      forwardDynamics(m, ws2, s.tau, qdd2);
+      EXPECT_EQ(qdd2, qdd);
+    }
     inverseDynamics(m, ws, s.q, s.qd, qdd, tau);
     err_tau = std::max(err_tau, relErr(tau, s.tau));          // ID(FD(tau)) = tau
     err_fd = std::max(err_fd, relErr(M * qdd + h, s.tau));     // M qdd + h = tau
