@@ -214,10 +214,24 @@ void PathSurrogate::lengthDerivatives(const double* q_s, double& length, double*
       d1[1] = 1.0;
       d2[1] = 0.0;
     }
+    // recurrences carried in registers (T_{k+1} = 2x T_k - T_{k-1}, differentiated)
+    const double x2 = 2.0 * x;
+    double t0 = 1.0, t1 = x, e0 = 0.0, e1 = 1.0, f0 = 0.0, f1 = 0.0;
     for (int k = 1; k < d; ++k) {
-      v[k + 1] = 2.0 * x * v[k] - v[k - 1];
-      d1[k + 1] = 2.0 * v[k] + 2.0 * x * d1[k] - d1[k - 1];
-      if (hess) d2[k + 1] = 4.0 * d1[k] + 2.0 * x * d2[k] - d2[k - 1];
+      const double t2 = x2 * t1 - t0;
+      const double e2 = 2.0 * t1 + x2 * e1 - e0;
+      v[k + 1] = t2;
+      d1[k + 1] = e2;
+      if (hess) {
+        const double f2 = 4.0 * e1 + x2 * f1 - f0;
+        d2[k + 1] = f2;
+        f0 = f1;
+        f1 = f2;
+      }
+      t0 = t1;
+      t1 = t2;
+      e0 = e1;
+      e1 = e2;
     }
   }
   double v, g[kMaxSpanned], h[kMaxSpanned * kMaxSpanned];
