@@ -119,8 +119,15 @@ double solveNormFiberVelocity(double A, double P, double beta, double R) {
   if (A > 1e-12) {
     static const double f_lo = forceVelocityMultiplier(-1.5);
     static const double f_hi = forceVelocityMultiplier(2.0);
-    const double target = std::fmin(std::fmax((R - P) / A, f_lo), f_hi);
+    const double unclamped = (R - P) / A;
+    const double target = std::fmin(std::fmax(unclamped, f_lo), f_hi);
     v = forceVelocityMultiplierInverse(target);
+    // Unclamped, A f_V(v) = R - P there, so g(v) = beta v and the first Newton step needs no
+    // evaluation of g (f_V'(v) = d1 d2 / sqrt(x^2 + 1) with x = d2 v + d3).
+    if (beta > 0.0 && target == unclamped) {
+      const double x = C::d2 * v + C::d3;
+      v -= beta * v / (A * (C::d1 * C::d2 / std::sqrt(x * x + 1.0)) + beta);
+    }
   } else if (beta > 0.0) {
     v = (R - P) / beta;
   }
