@@ -48,8 +48,9 @@ class MusclePathModel {
   virtual void lengthAndGradient(const Dual* q_spanned, Dual& length, Dual* grad) const = 0;
   /// Length (m), gradient and Hessian (k x k, row-major; m per rad^2, m per rad m or 1/m)
   /// with respect to the k spanned coordinates, in double: the plant's Jacobian needs the
-  /// Hessian for \f$\partial \dot l / \partial q = H \dot q\f$ and \f$\partial (r F) / \partial q\f$.
-  /// The default differentiates the Dual lengthAndGradient (kChunk directions per pass).
+  /// Hessian for \f$\partial \dot l / \partial q = H \dot q\f$ and
+  /// \f$\partial (r F) / \partial q\f$. The default differentiates the Dual lengthAndGradient
+  /// (kChunk directions per pass).
   virtual void lengthGradientHessian(const double* q_spanned, double& length, double* grad,
                                      double* hess) const;
 };

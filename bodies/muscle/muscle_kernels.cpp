@@ -121,8 +121,9 @@ double solveNormFiberVelocity(double A, double P, double beta, double R) {
     static const double f_hi = forceVelocityMultiplier(2.0);
     const double unclamped = (R - P) / A;
     const double target = std::fmin(std::fmax(unclamped, f_lo), f_hi);
-    // f_V^-1(target) = (sinh(u) - d3) / d2, u = (target - d4) / d1 (forceVelocityMultiplierInverse),
-    // with sinh u and cosh u = sqrt(x^2 + 1) from one exp (|u| < 4 here; a guess only)
+    // f_V^-1(target) = (sinh(u) - d3) / d2 with u = (target - d4) / d1 (as in
+    // forceVelocityMultiplierInverse), sinh u and cosh u = sqrt(x^2 + 1) from one exp (|u| < 4
+    // here; a guess only)
     const double eu = std::exp((target - C::d4) / C::d1);
     const double sinh_u = 0.5 * (eu - 1.0 / eu), cosh_u = 0.5 * (eu + 1.0 / eu);
     v = (sinh_u - C::d3) / C::d2;
