@@ -177,15 +177,16 @@ struct DynWs final : FunctionWorkspace {
   explicit DynWs(const Core& c)
       : sk(c.skel), skd(c.skel), q(c.nq), v(c.nq), tau(c.nq), qdd(c.nq), id(c.nq), taud(c.nq),
         dtau_dq(c.nq, c.nq), dtau_dv(c.nq, c.nq), dtau_dft(c.nq, c.nm), dR_dq(c.nq, c.nq),
-        dR_dv(c.nq, c.nq), Jft(c.nq, c.nm), Mi(c.nq, c.nq), qd_(c.nq), vd_(c.nq), qddd(c.nq),
-        idd(c.nq), ftdot(c.nm), muscle_jac(c.muscle_row.back()) {}
+        dR_dv(c.nq, c.nq), Jq(c.nq, c.nq), Jv(c.nq, c.nq), Jft(c.nq, c.nm), Mi(c.nq, c.nq),
+        qd_(c.nq), vd_(c.nq), qddd(c.nq), idd(c.nq), ftdot(c.nm),
+        muscle_jac(c.muscle_row.back()) {}
   SkeletonWorkspace<double> sk;
   SkeletonWorkspace<Dual> skd;
   Eigen::VectorXd q, v, tau, qdd, id;
   VectorX<Dual> taud;
   Eigen::MatrixXd dtau_dq, dtau_dv, dtau_dft;  // of tau without the contacts
-  Eigen::MatrixXd dR_dq, dR_dv;                // of ID - tau_contacts, then of dqdd or the residual
-  Eigen::MatrixXd Jft, Mi;
+  Eigen::MatrixXd dR_dq, dR_dv;  // of ID - tau_contacts (then of the implicit residual)
+  Eigen::MatrixXd Jq, Jv, Jft, Mi;  // d qdd / d(q, v, F~T); M^-1 (M in the implicit form)
   VectorX<Dual> qd_, vd_, qddd, idd;
   std::vector<double> ftdot;
   std::vector<double> muscle_jac;  // rows d(dF~T/dt)/d(a, F~T, q_s, v_s), at Core::muscle_row
@@ -375,14 +376,10 @@ class Dynamics final : public PointFunction {
       if (c.nc > 0) c.addContacts(ws.sk, ws.tau);
       forwardDynamics(c.skel, ws.sk, InVector<double>(ws.tau), OutVector<double>(ws.qdd));
       residualJacobians(c, ws, ws.qdd);
-      ws.dR_dq = ws.dtau_dq - ws.dR_dq;
-      ws.dR_dv = ws.dtau_dv - ws.dR_dv;
-      for (int j = 0; j < nq; ++j) {
-        solveMassMatrix(c.skel, ws.sk, OutVector<double>(ws.dR_dq.col(j)));
-        solveMassMatrix(c.skel, ws.sk, OutVector<double>(ws.dR_dv.col(j)));
-      }
       ws.Mi.setIdentity();
       for (int j = 0; j < nq; ++j) solveMassMatrix(c.skel, ws.sk, OutVector<double>(ws.Mi.col(j)));
+      ws.Jq.noalias() = ws.Mi * (ws.dtau_dq - ws.dR_dq);
+      ws.Jv.noalias() = ws.Mi * (ws.dtau_dv - ws.dR_dv);
       // d tau/d F~T is non-zero on the spanned coordinates only
       ws.Jft.setZero();
       for (int m = 0; m < nm; ++m)
@@ -390,8 +387,8 @@ class Dynamics final : public PointFunction {
           ws.Jft.col(m) += ws.Mi.col(j) * ws.dtau_dft(j, m);
       for (int i = 0; i < nq; ++i) {
         y[nq + i] = ws.qdd[i];
-        for (int j = 0; j < nq; ++j) jac[s++] = ws.dR_dq(i, j);
-        for (int j = 0; j < nq; ++j) jac[s++] = ws.dR_dv(i, j);
+        for (int j = 0; j < nq; ++j) jac[s++] = ws.Jq(i, j);
+        for (int j = 0; j < nq; ++j) jac[s++] = ws.Jv(i, j);
         for (int m = 0; m < nm; ++m) jac[s++] = ws.Jft(i, m);
         for (int k = 0; k < c.nr; ++k) jac[s++] = ws.Mi(i, c.reserve_coord[k]) * c.reserve_scale;
       }
