@@ -5,7 +5,7 @@
 #   dynopt sweep configs/speech/rate_sweep.yaml --jobs 1   # fewer processes
 #
 # Each point is `dynopt run jaw_cycle.yaml` with problem.time.final = 1/f and the opening A,
-# warm-started from the previous frequency of its chain (same A), then post-processed by
+# warm-started from the neighbouring frequency of its chain (same A), then post-processed by
 # `dynopt speech metrics` (speech_metrics.json). Interrupt it at any time (Ctrl-C): a rerun
 # skips the finished points. table.csv / table.json list every point; the plots mark the
 # minimum of each A line. See speech/README.md for how to read them.
@@ -18,6 +18,9 @@ axes:
     values: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
     label: f (Hz)
     transform: reciprocal
+    # the shipped guess is a 5 Hz cycle: chains run 5 -> 10 Hz and 4 -> 1 Hz, both seeded by it
+    # (6 independent chains for the 2 cores instead of 3)
+    chain_from: 5
   # opening A (m) beyond the 1.5 mm clearance, peak-to-peak at the lower incisor
   - key: problem.point_constraints[1].amplitude
     values: [0.005, 0.010, 0.015]

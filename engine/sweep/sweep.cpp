@@ -167,7 +167,7 @@ SweepConfig loadSweepConfig(const std::string& path, const std::vector<std::stri
   for (size_t i = 0; i < axes.size(); ++i) {
     const std::string p = "axes[" + std::to_string(i) + "]";
     const YAML::Node a = axes[i];
-    checkKeys(path, a, p, {"key", "values", "label", "transform"});
+    checkKeys(path, a, p, {"key", "values", "label", "transform", "chain_from"});
     if (!a["key"]) throw InputError(where(path, a, p) + "key: missing");
     SweepAxis ax;
     ax.key = scalar(path, a["key"], p + ".key");
@@ -191,6 +191,17 @@ SweepConfig loadSweepConfig(const std::string& path, const std::vector<std::stri
             throw InputError(where(path, vals[k], p + ".values[" + std::to_string(k) + "]") +
                              "a reciprocal axis needs non-zero numbers");
         }
+    }
+    if (a["chain_from"]) {
+      if (i != 0)
+        throw InputError(where(path, a["chain_from"], p + ".chain_from") +
+                         "only the first (chain) axis has warm-start chains");
+      const std::string v = scalar(path, a["chain_from"], p + ".chain_from");
+      const auto it = std::find(ax.values.begin(), ax.values.end(), v);
+      if (it == ax.values.end())
+        throw InputError(where(path, a["chain_from"], p + ".chain_from") + "'" + v +
+                         "' is not one of the axis values");
+      ax.chain_from = static_cast<int>(it - ax.values.begin());
     }
     cfg.axes.push_back(std::move(ax));
   }
@@ -241,16 +252,21 @@ std::vector<std::vector<SweepPoint>> sweepChains(const SweepConfig& cfg) {
   std::vector<std::vector<SweepPoint>> chains;
   const int na = static_cast<int>(cfg.axes.size());
   std::vector<int> rest(na, 0);  // indices of axes 1..na-1
+  const int n0 = static_cast<int>(cfg.axes[0].values.size());
+  const int c0 = cfg.axes[0].chain_from;
+  auto point = [&](int i) {
+    SweepPoint p;
+    p.index = rest;
+    p.index[0] = i;
+    p.dir = (fs::path(cfg.output) / pointName(cfg, p.index)).string();
+    return p;
+  };
   while (true) {
-    std::vector<SweepPoint> chain;
-    for (int i = 0; i < static_cast<int>(cfg.axes[0].values.size()); ++i) {
-      SweepPoint p;
-      p.index = rest;
-      p.index[0] = i;
-      p.dir = (fs::path(cfg.output) / pointName(cfg, p.index)).string();
-      chain.push_back(std::move(p));
-    }
-    chains.push_back(std::move(chain));
+    std::vector<SweepPoint> up, down;
+    for (int i = c0; i < n0; ++i) up.push_back(point(i));
+    for (int i = c0 - 1; i >= 0; --i) down.push_back(point(i));
+    chains.push_back(std::move(up));
+    if (!down.empty()) chains.push_back(std::move(down));
     int a = 1;
     for (; a < na; ++a) {
       if (++rest[a] < static_cast<int>(cfg.axes[a].values.size())) break;
@@ -565,7 +581,11 @@ void writeSvg(const std::string& path, const std::string& title, const std::stri
 }  // namespace
 
 void writeSweepTable(const SweepConfig& cfg) {
-  const auto chains = sweepChains(cfg);
+  // table rows and plot lines in axis order: one line per combination of the other axes, even
+  // when the warm-start chains are split at chain_from
+  SweepConfig in_order = cfg;
+  in_order.axes[0].chain_from = 0;
+  const auto chains = sweepChains(in_order);
   std::vector<std::string> cols = {"status", "converged", "objective", "iterations",
                                    "wall_seconds"};
   for (const auto& m : cfg.metrics)

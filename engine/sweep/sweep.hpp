@@ -35,6 +35,11 @@ struct SweepAxis {
   /// What is passed to --set: the value itself, or its reciprocal (sweep a frequency f while
   /// setting a duration 1/f, e.g. problem.time.final).
   bool reciprocal = false;
+  /// Chain axis only: index of the value the warm-start chains start from (`chain_from:` in
+  /// the file, one of the values). Each chain then splits in two independent chains, upwards
+  /// from it and downwards from its neighbour below, both seeded by the task's own guess: a
+  /// guess made for a mid value starts both near it, and twice as many chains share the cores.
+  int chain_from = 0;
 };
 
 struct SweepPlot {

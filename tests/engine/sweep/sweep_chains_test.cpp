@@ -1,0 +1,98 @@
+// Sweep files: warm-start chains along the first axis, split at `chain_from`, and the strict
+// reading of that key.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+#include <unistd.h>
+
+#include "engine/core/error.hpp"
+#include "engine/sweep/sweep.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// A sweep file in its own temporary folder, next to the (empty) task file t.yaml it names.
+struct SweepFile {
+  fs::path dir, path;
+  explicit SweepFile(const std::string& text)
+      : dir(fs::temp_directory_path() /
+            ("sweep_chains_" + std::to_string(::getpid()) + "_" + std::to_string(counter++))),
+        path(dir / "sweep.yaml") {
+    fs::create_directories(dir);
+    std::ofstream(dir / "t.yaml") << "name: t\n";
+    std::ofstream(path) << text;
+  }
+  ~SweepFile() { fs::remove_all(dir); }
+  static inline int counter = 0;
+};
+
+std::vector<std::vector<int>> chainIndices(const dynopt::SweepConfig& cfg) {
+  std::vector<std::vector<int>> out;
+  for (const auto& chain : dynopt::sweepChains(cfg)) {
+    out.emplace_back();
+    for (const auto& p : chain) out.back().push_back(p.index[0] * 10 + p.index[1]);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(SweepChains, OneChainPerCombinationOfTheOtherAxes) {
+  SweepFile f("task: t.yaml\naxes:\n  - {key: a, values: [1, 2, 3]}\n  - {key: b, values: [7, 8]}\n");
+  const auto cfg = dynopt::loadSweepConfig(f.path.string(), {});
+  EXPECT_EQ(cfg.axes[0].chain_from, 0);
+  const std::vector<std::vector<int>> expected = {{0, 10, 20}, {1, 11, 21}};
+  EXPECT_EQ(chainIndices(cfg), expected);
+}
+
+TEST(SweepChains, ChainFromSplitsEachChainUpwardsAndDownwards) {
+  SweepFile f("task: t.yaml\naxes:\n  - {key: a, values: [1, 2, 3, 4, 5], chain_from: 4}\n"
+              "  - {key: b, values: [7, 8]}\n");
+  const auto cfg = dynopt::loadSweepConfig(f.path.string(), {});
+  EXPECT_EQ(cfg.axes[0].chain_from, 3);
+  // upwards from value 4 (index 3), downwards from value 3 (index 2): four independent chains
+  const std::vector<std::vector<int>> expected = {{30, 40}, {20, 10, 0}, {31, 41}, {21, 11, 1}};
+  EXPECT_EQ(chainIndices(cfg), expected);
+  // every grid point exactly once, each in its own folder
+  std::set<std::string> dirs;
+  for (const auto& chain : dynopt::sweepChains(cfg))
+    for (const auto& p : chain) dirs.insert(p.dir);
+  EXPECT_EQ(dirs.size(), 10u);
+}
+
+TEST(SweepChains, ChainFromTheFirstValueIsTheDefault) {
+  SweepFile f("task: t.yaml\naxes:\n  - {key: a, values: [1, 2], chain_from: 1}\n");
+  const auto cfg = dynopt::loadSweepConfig(f.path.string(), {});
+  const std::vector<std::vector<int>> expected = {{0, 10}};
+  std::vector<std::vector<int>> got;
+  for (const auto& chain : dynopt::sweepChains(cfg)) {
+    got.emplace_back();
+    for (const auto& p : chain) got.back().push_back(p.index[0] * 10);
+  }
+  EXPECT_EQ(got, expected);
+}
+
+TEST(SweepChains, BadChainFromIsAnInputErrorWithItsLine) {
+  SweepFile notvalue("task: t.yaml\naxes:\n  - {key: a, values: [1, 2], chain_from: 5}\n");
+  try {
+    dynopt::loadSweepConfig(notvalue.path.string(), {});
+    FAIL() << "accepted chain_from outside the values";
+  } catch (const dynopt::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(":3:"), std::string::npos) << m;
+    EXPECT_NE(m.find("chain_from"), std::string::npos) << m;
+    EXPECT_NE(m.find("not one of the axis values"), std::string::npos) << m;
+  }
+  SweepFile second("task: t.yaml\naxes:\n  - {key: a, values: [1, 2]}\n"
+                   "  - {key: b, values: [1, 2], chain_from: 2}\n");
+  try {
+    dynopt::loadSweepConfig(second.path.string(), {});
+    FAIL() << "accepted chain_from on the second axis";
+  } catch (const dynopt::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("first (chain) axis"), std::string::npos) << e.what();
+  }
+}
