@@ -89,8 +89,9 @@ const char* const kCheckUsage =
     "A model file (top-level key 'bodies') is read strictly instead and summarised: bodies,\n"
     "coordinates, muscles (per side and region), contacts, total mass and the path surrogates'\n"
     "fit errors (without refitting them).\n"
-    "A sweep file (top-level key 'task' or 'axes') is read strictly and its task is built at every corner\n"
-    "of the grid with the overrides those points would get (--set here edits the sweep file).\n"
+    "A sweep file (top-level key 'task' or 'axes') is read strictly and its task is built at\n"
+    "every corner of the grid with the overrides those points would get (--set adds overrides\n"
+    "for every point, as with dynopt sweep).\n"
     "Exit codes: 0 valid, 2 bad input.\n";
 
 const char* const kDescribeUsage =
