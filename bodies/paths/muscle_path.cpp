@@ -113,9 +113,7 @@ std::vector<std::pair<int, double>> MusclePath::switches() const {
 
 bool MusclePath::isActive(int i, const Eigen::Ref<const Eigen::VectorXd>& q) const {
   const Point& P = points_[i];
-  if (!P.conditional) return true;
-  const double v = q(P.coordinate);
-  return v >= P.range_min && v <= P.range_max;
+  return !P.conditional || P.activeAt(q(P.coordinate));
 }
 
 double MusclePath::lengthAt(const SkeletonModel& model, SkeletonWorkspace<double>& ws,

@@ -39,6 +39,8 @@ class MusclePath {
     bool moving = false;
     std::array<bool, 3> moving_component{false, false, false};
     std::array<NaturalCubicSpline, 3> spline;  ///< used where moving_component[k]
+    /// In the path when its coordinate has value v (always, for non-conditional points).
+    bool activeAt(double v) const { return !conditional || (v >= range_min && v <= range_max); }
   };
 
   MusclePath() = default;

@@ -40,10 +40,7 @@ T MusclePath::length(const SkeletonWorkspace<T>& ws, const InVector<T>& q) const
   bool have_prev = false;
   for (int i = 0; i < numPoints(); ++i) {
     const Point& P = points_[i];
-    if (P.conditional) {
-      const double v = value(q(P.coordinate));
-      if (v < P.range_min || v > P.range_max) continue;
-    }
+    if (P.conditional && !P.activeAt(value(q(P.coordinate)))) continue;
     const Vector3<T> p = pointPosition<T>(ws, i, q);
     if (have_prev) {
       const Vector3<T> d = p - prev;
@@ -66,10 +63,7 @@ T MusclePath::lengtheningSpeed(const SkeletonWorkspace<T>& ws, const InVector<T>
   bool have_prev = false;
   for (int i = 0; i < numPoints(); ++i) {
     const Point& P = points_[i];
-    if (P.conditional) {
-      const double v = value(q(P.coordinate));
-      if (v < P.range_min || v > P.range_max) continue;
-    }
+    if (P.conditional && !P.activeAt(value(q(P.coordinate)))) continue;
     Vector3<T> p_B, dp_dq;
     pointLocation<T>(i, q, p_B, &dp_dq);
     const Vector3<T> p = bodies::pointPosition<T>(ws, P.body, p_B);
@@ -103,10 +97,7 @@ void MusclePath::momentArms(const SkeletonModel& model, const SkeletonWorkspace<
   bool have_prev = false;
   for (int i = 0; i < numPoints(); ++i) {
     const Point& P = points_[i];
-    if (P.conditional) {
-      const double v = value(q(P.coordinate));
-      if (v < P.range_min || v > P.range_max) continue;
-    }
+    if (P.conditional && !P.activeAt(value(q(P.coordinate)))) continue;
     Vector3<T> p_B, dp_dq;
     pointLocation<T>(i, q, p_B, &dp_dq);
     const Vector3<T> p = bodies::pointPosition<T>(ws, P.body, p_B);

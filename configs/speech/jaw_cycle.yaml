@@ -35,7 +35,9 @@ problem:
     "v/hyoid_*": [-0.3, 0.3]
     "ft/*": [0.0, 2.0]
   guess:
-    # a converged 5 Hz, 10 mm cycle (interpolated in normalised time, so it fits any f)
+    # a converged 5 Hz, 10 mm cycle (interpolated in normalised time, so it fits any f): the
+    # solution.sto dynopt wrote for this task, regenerated with
+    #   dynopt run configs/speech/jaw_cycle.yaml -o R && cp R/solution.sto configs/speech/jaw_cycle_guess.sto
     file: jaw_cycle_guess.sto
   costs:
     - {name: energy, type: plant_output, output: metabolic_rate}
