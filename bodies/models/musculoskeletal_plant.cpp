@@ -685,6 +685,7 @@ class Outputs final : public PointFunction {
     VectorX<Dual> qd, vd;
     VectorX<double> tau;
     VectorX<Dual> taud;
+    std::vector<double> dense;  // dense scratch rows of the Jacobian (outputs x inputs)
   };
   std::unique_ptr<FunctionWorkspace> createWorkspace() const override {
     return std::make_unique<Ws>(*c_);
@@ -782,10 +783,10 @@ class Outputs final : public PointFunction {
     doEval(b, w, y);
     const int nw = numInputs();
     // dense scratch rows
-    dense_.assign(specs_.size() * static_cast<size_t>(nw), 0.0);
+    ws.dense.assign(specs_.size() * static_cast<size_t>(nw), 0.0);
     for (size_t r = 0; r < specs_.size(); ++r)
       if (specs_[r].kind == OutSpec::MuscleForce)
-        dense_[r * nw + k.ift(specs_[r].index)] =
+        ws.dense[r * nw + k.ift(specs_[r].index)] =
             k.muscles[specs_[r].index].parameters().max_isometric_force;
     if (kin_) {
       std::vector<Dual> yd(specs_.size());
@@ -809,7 +810,7 @@ class Outputs final : public PointFunction {
           if (specs_[r].kind > OutSpec::MarkerVel) continue;
           for (int d = 0; d < kChunk && cst + d < 2 * k.nq; ++d) {
             const int i = cst + d;
-            dense_[r * nw + (i < k.nq ? k.iq(i) : k.iv(i - k.nq))] = der(yd[r], d);
+            ws.dense[r * nw + (i < k.nq ? k.iq(i) : k.iv(i - k.nq))] = der(yd[r], d);
           }
         }
       }
@@ -836,18 +837,17 @@ class Outputs final : public PointFunction {
           for (size_t r = 0; r < specs_.size(); ++r) {
             if (specs_[r].kind < OutSpec::Metabolic) continue;
             for (int d = 0; d < kChunk && cst + d < n; ++d)
-              dense_[r * nw + idx[cst + d]] += der(yd[r], d);
+              ws.dense[r * nw + idx[cst + d]] += der(yd[r], d);
           }
         }
       }
     }
     size_t s = 0;
-    for (const auto& [r, col] : jacobianSparsity()) jac[s++] = dense_[r * nw + col];
+    for (const auto& [r, col] : jacobianSparsity()) jac[s++] = ws.dense[r * nw + col];
   }
   std::shared_ptr<const Core> c_;
   std::vector<OutSpec> specs_;
   bool kin_ = false, met_ = false;
-  mutable std::vector<double> dense_;
 };
 
 }  // namespace

@@ -39,6 +39,7 @@ ShootingOptions shootingOptions(const ShootingConfig& c, int intervals) {
   o.sensitivity_error_control = c.sensitivity_error_control;
   o.staggered_corrector = c.staggered_corrector;
   o.restart_at_nodes = c.restart_at_nodes;
+  o.threads = c.threads;
   return o;
 }
 

@@ -59,6 +59,7 @@ struct ShootingConfig {
   bool sensitivity_error_control = true;
   bool staggered_corrector = true;
   bool restart_at_nodes = true;
+  int threads = 1;
   template <class V>
   void visit(V& v) {
     v("control_nodes", control_nodes, "-", "piecewise-linear nodes per control",
@@ -76,6 +77,10 @@ struct ShootingConfig {
     v("restart_at_nodes", restart_at_nodes, "-",
       "re-initialise CVODES at every control node, where the controls have a kink (false: "
       "only stop there and keep the BDF history)");
+    v("threads", threads, "-",
+      "threads that integrate the shooting intervals in parallel (results do not depend on "
+      "it; in a sweep with jobs > 1 keep 1: the processes already share the cores)",
+      {.min = 1, .max = 256});
   }
   bool operator==(const ShootingConfig&) const = default;
 };

@@ -5,6 +5,7 @@
 #include <limits>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "engine/core/names.hpp"
 #include "engine/transcription/scaling.hpp"
@@ -119,6 +120,9 @@ class ShootingTranscription::Impl final : public Nlp {
   long evaluations_ = 0, failed_ = 0;
   std::string last_failure_;
   std::unique_ptr<CvodesIntegrator> integ_;
+  /// integrators of worker threads 1..threads-1 (thread 0 uses integ_); each has its own CVODES
+  /// memory and plant workspaces
+  std::vector<std::unique_ptr<CvodesIntegrator>> workers_;
 
  private:
   static constexpr int kNodeVariable = -1;  // state is the shooting-node variable x_k
@@ -395,6 +399,8 @@ ShootingTranscription::Impl::Impl(const Problem& problem, const ShootingOptions&
   }
   const CvodesOptions co = cvodesOptions(opt_);
   integ_ = std::make_unique<CvodesIntegrator>(dyn, integrands, nx_, nu_, np_, co);
+  for (int t = 1; t < std::min(opt_.threads, K_); ++t)
+    workers_.push_back(std::make_unique<CvodesIntegrator>(dyn, integrands, nx_, nu_, np_, co));
   integrands_ = integrands;
 
   // ---- evaluation state ------------------------------------------------------------------
@@ -628,7 +634,10 @@ void ShootingTranscription::Impl::compute() {
   }
 
   // ---- integrate every interval with sensitivities ---------------------------------------
-  for (int k = 0; k < K_; ++k) {
+  // Intervals are independent given the node states and controls: thread t integrates
+  // intervals t, t + T, ... with its own integrator (the results do not depend on T).
+  const int T_threads = 1 + static_cast<int>(workers_.size());
+  auto integrateInterval = [&](int k, CvodesIntegrator& integ) {
     IntegrationRequest rq;
     rq.t0 = t0_;
     rq.duration = T;
@@ -639,9 +648,31 @@ void ShootingTranscription::Impl::compute() {
     rq.output_tau = out_tau_[k];
     rq.sensitivities = true;
     rq.duration_sensitivity = tf_var_ >= 0;
-    res_[k] = integ_->integrate(rq, ctrl_);
+    res_[k] = integ.integrate(rq, ctrl_);
     DYNOPT_ASSERT(res_[k].numTheta() == static_cast<int>(theta_[k].size()),
                   "shooting: sensitivity layout mismatch");
+  };
+  if (T_threads == 1) {
+    for (int k = 0; k < K_; ++k) integrateInterval(k, *integ_);
+  } else {
+    // the first exception (in interval order) is rethrown after every thread has joined
+    std::vector<std::exception_ptr> errors(K_);
+    auto work = [&](int t) {
+      CvodesIntegrator& integ = t == 0 ? *integ_ : *workers_[t - 1];
+      for (int k = t; k < K_; k += T_threads) {
+        try {
+          integrateInterval(k, integ);
+        } catch (...) {
+          errors[k] = std::current_exception();
+        }
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < T_threads; ++t) pool.emplace_back(work, t);
+    work(0);
+    for (auto& th : pool) th.join();
+    for (const auto& e : errors)
+      if (e) std::rethrow_exception(e);
   }
 
   // ---- constraints -----------------------------------------------------------------------
@@ -938,6 +969,14 @@ ShootingStats ShootingTranscription::stats() const {
   s.evaluations = impl_->evaluations_;
   s.failed_evaluations = impl_->failed_;
   s.integrator = impl_->integ_->stats();
+  for (const auto& w : impl_->workers_) {  // counters summed; seconds are thread time summed
+    const IntegratorStats& o = w->stats();
+    s.integrator.integrations += o.integrations;
+    s.integrator.failures += o.failures;
+    s.integrator.steps += o.steps;
+    s.integrator.rhs_evals += o.rhs_evals;
+    s.integrator.seconds += o.seconds;
+  }
   return s;
 }
 const std::string& ShootingTranscription::lastFailure() const { return impl_->last_failure_; }

@@ -84,6 +84,9 @@ struct ShootingOptions {
   /// path constraints checked at this many equally spaced points per shooting interval plus
   /// the final time
   int path_points_per_interval = 1;
+  /// threads integrating the shooting intervals in parallel (each with its own CVODES memory
+  /// and plant workspaces; results are identical for any count; capped at `intervals`)
+  int threads = 1;
 };
 
 /// Counters of a shooting transcription (for benchmarks and reports).

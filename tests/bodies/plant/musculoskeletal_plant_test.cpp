@@ -1,7 +1,9 @@
 // MusculoskeletalPlant on a small hand-built model: derivatives against finite differences.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <random>
+#include <thread>
 
 #include "bodies/models/musculoskeletal_plant.hpp"
 #include "engine/function/derivative_check.hpp"
@@ -180,5 +182,44 @@ TEST(MusculoskeletalPlant, ImplicitFormDerivativesAndConsistency) {
     EXPECT_TRUE(c1.ok(1e-6)) << c1.max_error << " at " << c1.worst << " missing " << c1.missing;
     const auto c2 = checkPointFunction(*imp.dynamics(), wi, 1e-6, 1e-6);
     EXPECT_TRUE(c2.ok(1e-6)) << c2.max_error << " at " << c2.worst << " missing " << c2.missing;
+  }
+}
+
+TEST(MusculoskeletalPlant, FunctionsAreThreadSafeWithOwnWorkspaces) {
+  // The functions keep all scratch in their workspaces (multiple shooting integrates intervals
+  // on threads sharing one function object): two threads evaluating different states with
+  // their own workspaces get exactly the single-threaded values and Jacobians.
+  MusculoskeletalPlantOptions o;
+  o.reserve_coordinates = {"*"};
+  MusculoskeletalPlant p(smallModel(), smallPaths(), o);
+  const std::vector<PointFunctionPtr> fns = {
+      p.dynamics(), p.outputs({"com/y", "grf/total/y", "metabolic_rate", "muscle_force/biarticular",
+                               "metabolic_rate/hip_flexor", "marker_velocity/toe/x"})};
+  for (const auto& f : fns) {
+    const std::vector<double> w1 = randomState(p, 7), w2 = randomState(p, 8);
+    const size_t ny = f->numOutputs(), nj = f->jacobianSparsity().size();
+    auto reference = [&](const std::vector<double>& w) {
+      std::vector<double> y(ny), j(nj);
+      auto ws = f->createWorkspace();
+      f->evalJacobian(ws.get(), w.data(), y.data(), j.data());
+      y.insert(y.end(), j.begin(), j.end());
+      return y;
+    };
+    const std::vector<double> r1 = reference(w1), r2 = reference(w2);
+    std::atomic<int> mismatches{0};
+    auto work = [&](const std::vector<double>& w, const std::vector<double>& r) {
+      auto ws = f->createWorkspace();
+      std::vector<double> y(ny), j(nj);
+      for (int it = 0; it < 300; ++it) {
+        f->evalJacobian(ws.get(), w.data(), y.data(), j.data());
+        y.insert(y.end(), j.begin(), j.end());
+        if (y != r) ++mismatches;
+        y.resize(ny);
+      }
+    };
+    std::thread t1(work, std::cref(w1), std::cref(r1)), t2(work, std::cref(w2), std::cref(r2));
+    t1.join();
+    t2.join();
+    EXPECT_EQ(mismatches.load(), 0) << f->name();
   }
 }

@@ -201,3 +201,53 @@ TEST(ShootingNlp, UnpackAndGuessRoundTrip) {
   multi.nlp().constraints(zm.data(), gm.data());
   for (int i = 0; i < 6; ++i) EXPECT_LT(std::abs(gm[i]), 1e-6) << multi.nlp().constraintName(i);
 }
+
+TEST(ShootingNlp, ThreadsGiveBitIdenticalResults) {
+  // intervals integrated by 3 threads (5 intervals: uneven shares) against 1 thread, at a
+  // perturbed point of every test problem: objective, constraints, gradient and Jacobian agree
+  // bit for bit, and the counters add up over the threads
+  for (auto& c : cases()) {
+    ShootingOptions o1;
+    o1.intervals = 5;
+    ShootingOptions o3 = o1;
+    o3.threads = 3;
+    ShootingTranscription s1(c.problem, o1), s3(c.problem, o3);
+    Nlp &a = s1.nlp(), &b = s3.nlp();
+    const std::vector<double> z = perturbedStart(a, c.amp, 11);
+    const int n = a.numVariables(), m = a.numConstraints();
+    const size_t nj = a.jacobianStructure().size();
+    std::vector<double> ga(m), gb(m), da(n), db(n), ja(nj), jb(nj);
+    const double fa = a.objective(z.data()), fb = b.objective(z.data());
+    a.constraints(z.data(), ga.data());
+    b.constraints(z.data(), gb.data());
+    a.gradient(z.data(), da.data());
+    b.gradient(z.data(), db.data());
+    a.jacobianValues(z.data(), ja.data());
+    b.jacobianValues(z.data(), jb.data());
+    EXPECT_EQ(fa, fb) << c.name;
+    EXPECT_EQ(ga, gb) << c.name;
+    EXPECT_EQ(da, db) << c.name;
+    EXPECT_EQ(ja, jb) << c.name;
+    EXPECT_EQ(s3.stats().integrator.integrations, 5) << c.name;
+    EXPECT_EQ(s1.stats().integrator.steps, s3.stats().integrator.steps) << c.name;
+  }
+}
+
+TEST(ShootingNlp, ThreadedFailureGivesNaNNotException) {
+  // a CVODES failure in a worker thread is reported like one in the calling thread
+  ShootingOptions o;
+  o.intervals = 4;
+  o.threads = 2;
+  ShootingTranscription st(goddard(), o);
+  Nlp& nlp = st.nlp();
+  std::vector<double> z(nlp.numVariables());
+  nlp.startPoint(z.data());
+  for (int j = 1; j < nlp.numVariables(); ++j)
+    if (nlp.variableName(j).rfind("T#node", 0) == 0) z[j] = -0.5;
+  z[0] = 0.5;
+  double f = 0.0;
+  EXPECT_NO_THROW(f = nlp.objective(z.data()));
+  EXPECT_TRUE(std::isnan(f));
+  EXPECT_FALSE(st.lastFailure().empty());
+  EXPECT_EQ(st.stats().failed_evaluations, 1);
+}
