@@ -60,7 +60,17 @@ solver:
   # 10 iterations with the constraints met to 1e-6 ("converged_acceptable").
   tolerance: 1.0e-4
   acceptable_tolerance: 1.0e-2
+  # L-BFGS history 3 with the low-rank update inside the factorised KKT matrix ("extended"):
+  # ~8 ms per iteration against ~19 ms for history 6 with Sherman-Morrison (MUMPS factorisation
+  # dominates), at about the same iteration counts (speech/README.md, "Solver settings").
+  limited_memory_max_history: 3
   ipopt:
+    limited_memory_aug_solver: extended
+    # the guess (and, in a sweep, the neighbour's solution) is a solved cycle: keep it where it
+    # is instead of pushing it 1 % into the interior of every bound (Ipopt's default 1e-2
+    # moves it to infeasibility ~2 and costs ~500 iterations to recover)
+    bound_push: 1.0e-8
+    bound_frac: 1.0e-8
     acceptable_iter: 10
     acceptable_obj_change_tol: 1.0e-5
     acceptable_constr_viol_tol: 1.0e-6

@@ -9,8 +9,19 @@
 #   dynopt run configs/speech/jaw_cycle_shooting.yaml -o results/jaw_5hz_shooting
 #
 # Compare its energy with the collocation optimum of the same cycle (speech/README.md).
+#
+# Start point: the collocation optimum with the same 16-node controls (40 trapezoidal
+# intervals; objective 0.169003 J), the solution.sto dynopt wrote for
+#   dynopt run configs/speech/jaw_cycle.yaml -o R --set transcription.intervals=40 \
+#       --set transcription.controls=nodes --set transcription.control_nodes=16
+#   cp R/solution.sto configs/speech/jaw_cycle_shooting_guess.sto
+# (initialising shooting from collocation; from the free-control guess of jaw_cycle.yaml the
+# solve takes ~230 instead of ~170 iterations: --set problem.guess.file=jaw_cycle_guess.sto).
 include: jaw_cycle.yaml
 name: jaw_cycle_shooting
+problem:
+  guess:
+    file: jaw_cycle_shooting_guess.sto
 transcription:
   type: multiple_shooting
   # 16 intervals: each spans one control-node segment, so each interval's sensitivities are
@@ -23,3 +34,5 @@ transcription:
   rtol: 1.0e-5
   atol: 1.0e-6
   sensitivity_error_control: false
+  # the 16 intervals are integrated by 2 threads (the results do not depend on the count)
+  threads: 2

@@ -1,7 +1,8 @@
 // A mid-frequency jaw cycle (5 Hz, A = 10 mm) solved end to end with `dynopt run` and
 // post-processed with `dynopt speech metrics`: it converges, meets the opening, closing and
 // periodicity constraints, and the metrics add up. The multiple-shooting variant (the seed
-// paper's method) is checked for validity; DYNOPT_SPEECH_SHOOTING_TEST=1 also solves it (slow).
+// paper's method) is solved too (~2-3 min) and compared with collocation of the same
+// control parameterisation (within 2 %).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -102,11 +103,8 @@ TEST(JawCycle, MidFrequencyCycleWithMultipleShooting) {
   EXPECT_NE(check.find("multiple shooting, 16 intervals, 16 piecewise-linear control nodes"),
             std::string::npos)
       << check;
-  if (!std::getenv("DYNOPT_SPEECH_SHOOTING_TEST")) {
-    GTEST_SKIP() << "full shooting solve (~10 min: 233 L-BFGS iterations at ~2-3 s per CVODES "
-                    "evaluation with 76 sensitivities per interval) runs with "
-                    "DYNOPT_SPEECH_SHOOTING_TEST=1";
-  }
+  // the shipped task starts from the collocation optimum with the same 16-node controls and
+  // integrates the 16 intervals on 2 threads (~170 L-BFGS iterations at ~1 s per evaluation)
   const fs::path out = tmp.path / "shoot";
   const int code = run("run " + task + " -o " + out.string() + " --set solver.progress=false",
                        tmp.path / "shoot.log");
