@@ -46,7 +46,8 @@ void HillMuscle::calcLengths(const T& ft, const T& lmt, MuscleOutputs<T>& o,
     o.cos_pennation = T(1.0);
     o.pennation_angle = T(0.0);
   }
-  o.norm_fiber_length = o.fiber_length / parameters_.optimal_fiber_length;
+  // constant reciprocals: off the dependency chain (a division on it costs ~15 cycles)
+  o.norm_fiber_length = o.fiber_length * (1.0 / parameters_.optimal_fiber_length);
   o.active_force_length_multiplier = activeForceLengthMultiplier(o.norm_fiber_length);
   o.passive_force_multiplier = passiveForceLengthMultiplier(o.norm_fiber_length);
 }
@@ -76,7 +77,9 @@ T HillMuscle::calcExplicitRate(const T& a, const T& ft, const T& vmt, MuscleOutp
   const double beta = parameters_.fiber_damping;
   const T A = a * o.active_force_length_multiplier;
   const T& P = o.passive_force_multiplier;
-  const T R = ft / o.cos_pennation;
+  // 1 / cos(alpha) once (it divides R and the fibre velocity)
+  const T inv_cos = height_ > 0.0 ? T(1.0 / o.cos_pennation) : T(1.0);
+  const T R = ft * inv_cos;
   T v = T(detail::solveNormFiberVelocity(value(A), value(P), beta, value(R)));
   for (int k = 0; k < detail::kDerivativeOrder<T>; ++k) {
     const T g = A * forceVelocityMultiplier(v) + P + beta * v - R;
@@ -84,9 +87,9 @@ T HillMuscle::calcExplicitRate(const T& a, const T& ft, const T& vmt, MuscleOutp
     v = T(v - g / dg);
   }
   // v^T = v^MT - v^M / cos(alpha);  dFt/dt = f_T'(l~T) v^T / l^T_s
-  o.tendon_velocity = vmt - (vmax_ * v) / o.cos_pennation;
-  o.norm_tendon_force_derivative =
-      tendon_.stiffnessAtForce(ft) * o.tendon_velocity / parameters_.tendon_slack_length;
+  o.tendon_velocity = vmt - (vmax_ * v) * inv_cos;
+  o.norm_tendon_force_derivative = tendon_.stiffnessAtForce(ft) * o.tendon_velocity *
+                                   (1.0 / parameters_.tendon_slack_length);
   return v;
 }
 

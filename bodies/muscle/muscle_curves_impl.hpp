@@ -27,8 +27,9 @@ template <class T>
 T passiveForceLengthMultiplier(const T& l) {
   using std::exp;
   using C = DeGroote2016Coefficients;
-  static const double denom = std::exp(C::kpe) - 1.0;
-  return T((exp(C::kpe * (l - 1.0) / C::e0) - 1.0) / denom);
+  static const double inv_denom = 1.0 / (std::exp(C::kpe) - 1.0);
+  constexpr double k = C::kpe / C::e0;
+  return T((exp(k * (l - 1.0)) - 1.0) * inv_denom);
 }
 
 template <class T>
@@ -63,7 +64,8 @@ template <class T>
 T TendonForceLengthCurve::normLength(const T& ft) const {
   using std::log;
   using C = DeGroote2016Coefficients;
-  return T(C::c2 + log((ft + C::c3 - shift) / C::c1) / stiffness);
+  constexpr double inv_c1 = 1.0 / C::c1;
+  return T(C::c2 + log((ft + C::c3 - shift) * inv_c1) * (1.0 / stiffness));
 }
 
 template <class T>

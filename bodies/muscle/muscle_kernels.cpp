@@ -103,13 +103,16 @@ namespace detail {
 
 double solveNormFiberVelocity(double A, double P, double beta, double R) {
   using C = DeGroote2016Coefficients;
-  // g and g' share sqrt(x^2 + 1), x = d2 v + d3 (same formulas as forceVelocityMultiplier*)
-  double slope = 0.0;
+  // g and g' share sqrt(x^2 + 1), x = d2 v + d3 (same formulas as forceVelocityMultiplier*);
+  // g' = (A d1 d2 + beta root) / root is kept as numerator and denominator, so that a Newton
+  // step costs one division (divisions are a large part of this solver's latency)
+  constexpr double d1d2 = C::d1 * C::d2;
+  double slope_num = 0.0, root = 1.0;  // g' = slope_num / root
   auto g = [&](double v) {
     const double x = C::d2 * v + C::d3;
-    const double root = std::sqrt(x * x + 1.0);
+    root = std::sqrt(x * x + 1.0);
     const double asinh_x = (x >= 0.0) ? std::log(x + root) : -std::log(-x + root);
-    slope = A * (C::d1 * C::d2 / root) + beta;
+    slope_num = A * d1d2 + beta * root;
     return A * (C::d1 * asinh_x + C::d4) + P + beta * v - R;
   };
 
@@ -124,12 +127,24 @@ double solveNormFiberVelocity(double A, double P, double beta, double R) {
     // f_V^-1(target) = (sinh(u) - d3) / d2 with u = (target - d4) / d1 (as in
     // forceVelocityMultiplierInverse), sinh u and cosh u = sqrt(x^2 + 1) from one exp (|u| < 4
     // here; a guess only)
-    const double eu = std::exp((target - C::d4) / C::d1);
-    const double sinh_u = 0.5 * (eu - 1.0 / eu), cosh_u = 0.5 * (eu + 1.0 / eu);
-    v = (sinh_u - C::d3) / C::d2;
-    // Unclamped, A f_V(v) = R - P there, so g(v) = beta v and the first Newton step needs no
-    // evaluation of g (f_V'(v) = d1 d2 / cosh u).
-    if (beta > 0.0 && target == unclamped) v -= beta * v / (A * (C::d1 * C::d2 / cosh_u) + beta);
+    constexpr double inv_d1 = 1.0 / C::d1, inv_d2 = 1.0 / C::d2;
+    const double eu = std::exp((target - C::d4) * inv_d1);
+    const double emu = 1.0 / eu;
+    const double sinh_u = 0.5 * (eu - emu), cosh_u = 0.5 * (eu + emu);
+    v = (sinh_u - C::d3) * inv_d2;
+    // Unclamped, A f_V(v) = R - P there, so g(v) = beta v and a first Halley step needs no
+    // evaluation of g: with c = cosh u, s = sinh u, g' = (A d1 d2 + beta c) / c and
+    // g'' = A f_V'' = -A d1 d2^2 s / c^3, the step 2 g g' / (2 g'^2 - g g'') is
+    // 2 g N c^2 / (2 N^2 c + g A d1 d2^2 s) with N = A d1 d2 + beta c. Its cubic convergence
+    // usually leaves one evaluation of g (the convergence test below) instead of two.
+    if (beta > 0.0 && target == unclamped) {
+      const double g0 = beta * v;
+      const double N = A * d1d2 + beta * cosh_u;
+      const double newton = 2.0 * N * N * cosh_u;
+      const double den = newton + g0 * A * (d1d2 * C::d2) * sinh_u;
+      // far from the root (Halley's correction above half of Newton's) take the Newton step
+      v -= 2.0 * g0 * N * cosh_u * cosh_u / (den > 0.5 * newton ? den : newton);
+    }
   } else if (beta > 0.0) {
     v = (R - P) / beta;
   }
@@ -143,7 +158,7 @@ double solveNormFiberVelocity(double A, double P, double beta, double R) {
     const double gv = g(v);
     if (gv == 0.0 || !std::isfinite(gv)) return v;
     (gv < 0.0 ? lo : hi) = v;
-    double next = (slope > 0.0) ? v - gv / slope : (gv < 0.0 ? v + 1.0 : v - 1.0);
+    double next = (slope_num > 0.0) ? v - gv * root / slope_num : (gv < 0.0 ? v + 1.0 : v - 1.0);
     // Converged: after a Newton step of size d the error is O(d^2) (~1e-18 here).
     if (std::fabs(next - v) <= 1e-9 * (1.0 + std::fabs(v))) return next;
     if (!(next > lo && next < hi)) {
