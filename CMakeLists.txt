@@ -56,6 +56,21 @@ foreach(module engine bodies tasks speech)
     endif()
   endforeach()
 endforeach()
+# The numeric kernels of the plant's dynamics are compiled with -O3 in Release builds: at -O2
+# GCC leaves Eigen's small fixed-size expressions (3-vectors, cross products, AutoDiff
+# derivative vectors) as out-of-line calls (bench_fullbody_plant: skeleton forward dynamics
+# ~0.7x, dynamics Jacobian ~0.8x with -O3). Not CPU-specific (no -march).
+set(DYNOPT_O3_SOURCES
+  bodies/skeleton/skeleton_algorithms.cpp
+  bodies/paths/path_surrogate.cpp
+  bodies/muscle/muscle_kernels.cpp
+  bodies/contact/contact_kernels.cpp
+  bodies/models/musculoskeletal_plant.cpp)
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  foreach(_f ${DYNOPT_O3_SOURCES})
+    set_source_files_properties(${PROJECT_SOURCE_DIR}/${_f} PROPERTIES COMPILE_OPTIONS "-O3")
+  endforeach()
+endif()
 if(NOT DYNOPT_ALL_LIBS)
   message(FATAL_ERROR "no sources found")
 endif()
