@@ -36,7 +36,11 @@ ContactOutputs<T> GroundContact::calc(const Vector3<T>& p_W, const Vector3<T>& v
   if (p.exponent == 1.0) {
     spring = p.stiffness * o.smoothed_penetration;
   } else if (value(o.smoothed_penetration) > 1e-300) {
-    spring = p.stiffness * exp(p.exponent * log(o.smoothed_penetration));
+    // Hunt-Crossley's usual 3/2 power: one sqrt instead of exp(1.5 log(.))
+    if (p.exponent == 1.5)
+      spring = p.stiffness * (o.smoothed_penetration * sqrt(o.smoothed_penetration));
+    else
+      spring = p.stiffness * exp(p.exponent * log(o.smoothed_penetration));
   } else {
     spring = T(0.0);  // underflow far above the ground: force and derivatives vanish
   }

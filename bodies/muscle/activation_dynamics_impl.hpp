@@ -14,7 +14,7 @@ T ActivationDynamics::calcActivationRate(const T& e, const T& a) const {
   const T f = 0.5 * tanh(smoothing * diff);
   const T factor = 0.5 + 1.5 * a;
   const T activating = (f + 0.5) / (activation_time_constant * factor);
-  const T deactivating = factor * (0.5 - f) / deactivation_time_constant;
+  const T deactivating = factor * (0.5 - f) * (1.0 / deactivation_time_constant);
   return T((activating + deactivating) * diff);
 }
 
