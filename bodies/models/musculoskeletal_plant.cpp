@@ -1,5 +1,6 @@
 #include "bodies/models/musculoskeletal_plant.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -7,6 +8,7 @@
 
 #include "bodies/metabolics/bhargava2004_metabolics.hpp"
 #include "bodies/metabolics/umberger2003_metabolics.hpp"
+#include "bodies/models/surrogate_path_model.hpp"
 #include "bodies/skeleton/skeleton_algorithms.hpp"
 #include "engine/core/names.hpp"
 
@@ -74,6 +76,15 @@ struct MusculoskeletalPlant::Core {
   Umberger2003Metabolics umberger_model;
   double basal = 0.0;  // W
   std::vector<int> muscle_row;  // offset of muscle m's tendon-rate row (2 + 2 k values)
+  /// Muscles whose paths are polynomial surrogates over the same coordinates and box: the
+  /// value path evaluates each group with one set of Chebyshev tables
+  /// (PathSurrogate::lengthDerivativesShared; same values as one by one).
+  struct PathGroup {
+    std::vector<int> muscles;
+    std::vector<const PathSurrogate*> surrogates;
+  };
+  std::vector<PathGroup> path_groups;
+  std::vector<char> in_path_group;  // per muscle
 
   /// dF~T/dt (1/s) of muscle m and its derivatives d/d(a, F~T, l^MT, v^MT) (into d[0..3]), by
   /// forward AD over those four inputs.
@@ -179,7 +190,7 @@ struct DynWs final : FunctionWorkspace {
         dtau_dq(c.nq, c.nq), dtau_dv(c.nq, c.nq), dtau_dft(c.nq, c.nm), dR_dq(c.nq, c.nq),
         dR_dv(c.nq, c.nq), Jq(c.nq, c.nq), Jv(c.nq, c.nq), Jft(c.nq, c.nm), Mi(c.nq, c.nq),
         qd_(c.nq), vd_(c.nq), qddd(c.nq), idd(c.nq), ftdot(c.nm),
-        muscle_jac(c.muscle_row.back()) {}
+        muscle_jac(c.muscle_row.back()), path_length(c.nm), path_grad(16 * c.nm) {}
   SkeletonWorkspace<double> sk;
   SkeletonWorkspace<Dual> skd;
   Eigen::VectorXd q, v, tau, qdd, id;
@@ -190,6 +201,7 @@ struct DynWs final : FunctionWorkspace {
   VectorX<Dual> qd_, vd_, qddd, idd;
   std::vector<double> ftdot;
   std::vector<double> muscle_jac;  // rows d(dF~T/dt)/d(a, F~T, q_s, v_s), at Core::muscle_row
+  std::vector<double> path_length, path_grad;  // grouped muscles' L and dL/dq_s (16 per muscle)
 };
 
 /// tau (generalised forces except the skeleton's own) and muscle rates at w, in double; leaves
@@ -203,8 +215,30 @@ void computeForces(const Core& c, DynWs& ws, const double* w, double* ftdot) {
   for (int k = 0; k < c.nr; ++k) ws.tau[c.reserve_coord[k]] += c.reserve_scale * w[c.ir(k)];
   c.addPassive(w, ws.tau.data());
   double qs[16], vs[16], ts[16];
+  for (const auto& G : c.path_groups) {
+    const auto& sp = c.paths[G.muscles[0]]->spannedCoordinates();
+    const int k = static_cast<int>(sp.size()), n = static_cast<int>(G.muscles.size());
+    for (int j = 0; j < k; ++j) qs[j] = ws.q[sp[j]];
+    double L[64], g[64 * PathSurrogate::kMaxSpanned];
+    PathSurrogate::lengthDerivativesShared(G.surrogates.data(), n, qs, L, g);
+    for (int i = 0; i < n; ++i) {
+      ws.path_length[G.muscles[i]] = L[i];
+      std::copy(g + i * k, g + (i + 1) * k, ws.path_grad.data() + 16 * G.muscles[i]);
+    }
+  }
   for (int m = 0; m < c.nm; ++m) {
     const auto& sp = c.paths[m]->spannedCoordinates();
+    if (c.in_path_group[m]) {
+      // as muscleLocal, with the group's L and gradient
+      const double* grad = ws.path_grad.data() + 16 * m;
+      double Ldot = 0.0;
+      for (size_t j = 0; j < sp.size(); ++j) Ldot += grad[j] * ws.v[sp[j]];
+      const double F0 = c.muscles[m].parameters().max_isometric_force, ft = w[c.ift(m)];
+      for (size_t j = 0; j < sp.size(); ++j) ws.tau[sp[j]] += -grad[j] * (F0 * ft);
+      ftdot[m] = c.muscles[m].calcNormTendonForceDerivative(w[c.ia(m)], ft, ws.path_length[m],
+                                                            Ldot);
+      continue;
+    }
     for (size_t j = 0; j < sp.size(); ++j) {
       qs[j] = ws.q[sp[j]];
       vs[j] = ws.v[sp[j]];
@@ -506,6 +540,19 @@ MusculoskeletalPlant::MusculoskeletalPlant(const ModelDescription& model,
         model.metabolics.muscle_density));
   }
   c->paths = std::move(paths);
+  c->in_path_group.assign(c->nm, 0);
+  for (int m = 0; m < c->nm; ++m) {
+    const auto* sp = dynamic_cast<const SurrogatePathModel*>(c->paths[m].get());
+    if (!sp) continue;
+    const PathSurrogate* s = &sp->surrogate();
+    auto it = std::find_if(c->path_groups.begin(), c->path_groups.end(), [&](const auto& G) {
+      return G.surrogates.size() < 64 && G.surrogates[0]->sameBox(*s);
+    });
+    if (it == c->path_groups.end()) it = c->path_groups.insert(it, Core::PathGroup{});
+    it->muscles.push_back(m);
+    it->surrogates.push_back(s);
+    c->in_path_group[m] = 1;
+  }
   c->muscle_row.assign(1, 0);
   for (int m = 0; m < c->nm; ++m)
     c->muscle_row.push_back(c->muscle_row.back() +

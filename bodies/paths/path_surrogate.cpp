@@ -1,6 +1,7 @@
 /// \file path_surrogate.cpp
 /// PathSurrogate construction, the canonical term order, and the only instantiation of the
 /// evaluation templates.
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -192,17 +193,13 @@ void PathSurrogate::init() {
   }
 }
 
-void PathSurrogate::lengthDerivatives(const double* q_s, double& length, double* grad,
-                                      double* hess) const {
-  const int ns = numSpanned();
-  const int d = spec_.degree;
-  if (ns == 0) {
-    length = nested_coefficients_.empty() ? 0.0 : nested_coefficients_[0];
-    return;
-  }
-  ChebyshevTables t;
+namespace {
+/// Chebyshev values and x-derivatives (second derivatives if `hess`) of n variables up to
+/// degree d.
+void chebyshevTables(const double* q_s, const double* center, const double* half_width, int ns,
+                     int d, bool hess, ChebyshevTables& t) {
   for (int i = 0; i < ns; ++i) {
-    const double x = (q_s[i] - spec_.center[i]) / spec_.half_width[i];
+    const double x = (q_s[i] - center[i]) / half_width[i];
     double* v = t.v[i];
     double* d1 = t.d1[i];
     double* d2 = t.d2[i];
@@ -234,6 +231,19 @@ void PathSurrogate::lengthDerivatives(const double* q_s, double& length, double*
       e1 = e2;
     }
   }
+}
+}  // namespace
+
+void PathSurrogate::lengthDerivatives(const double* q_s, double& length, double* grad,
+                                      double* hess) const {
+  const int ns = numSpanned();
+  const int d = spec_.degree;
+  if (ns == 0) {
+    length = nested_coefficients_.empty() ? 0.0 : nested_coefficients_[0];
+    return;
+  }
+  ChebyshevTables t;
+  chebyshevTables(q_s, spec_.center.data(), spec_.half_width.data(), ns, d, hess != nullptr, t);
   double v, g[kMaxSpanned], h[kMaxSpanned * kMaxSpanned];
   if (hess) nestedEval<true>(ns, t, d, nested_coefficients_.data(), v, g, h);
   else nestedEval<false>(ns, t, d, nested_coefficients_.data(), v, g, h);
@@ -244,6 +254,37 @@ void PathSurrogate::lengthDerivatives(const double* q_s, double& length, double*
     for (int i = 0; i < ns; ++i)
       for (int j = 0; j < ns; ++j)
         hess[i * ns + j] = h[i * ns + j] / (spec_.half_width[i] * spec_.half_width[j]);
+}
+
+bool PathSurrogate::sameBox(const PathSurrogate& o) const {
+  return coordinates_ == o.coordinates_ && spec_.center == o.spec_.center &&
+         spec_.half_width == o.spec_.half_width;
+}
+
+void PathSurrogate::lengthDerivativesShared(const PathSurrogate* const* s, int n,
+                                            const double* q_s, double* length, double* grad) {
+  if (n == 0) return;
+  const PathSurrogate& s0 = *s[0];
+  const int ns = s0.numSpanned();
+  int d = 0;
+  for (int k = 0; k < n; ++k) {
+    DYNOPT_ASSERT(s[k]->sameBox(s0), "lengthDerivativesShared: surrogates of different boxes");
+    d = std::max(d, s[k]->spec_.degree);
+  }
+  if (ns == 0) {
+    for (int k = 0; k < n; ++k) s[k]->lengthDerivatives(q_s, length[k], nullptr, nullptr);
+    return;
+  }
+  // the tables up to the largest degree hold every smaller degree's tables as a prefix
+  // (the same recurrence), so each surrogate sees exactly its own values
+  ChebyshevTables t;
+  chebyshevTables(q_s, s0.spec_.center.data(), s0.spec_.half_width.data(), ns, d, false, t);
+  for (int k = 0; k < n; ++k) {
+    double g[kMaxSpanned], h[kMaxSpanned * kMaxSpanned];
+    nestedEval<false>(ns, t, s[k]->spec_.degree, s[k]->nested_coefficients_.data(), length[k],
+                      g, h);
+    for (int i = 0; i < ns; ++i) grad[k * ns + i] = g[i] / s0.spec_.half_width[i];
+  }
 }
 
 DYNOPT_PATH_SURROGATE_INSTANTIATE(, double)

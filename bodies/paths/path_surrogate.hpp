@@ -81,6 +81,15 @@ class PathSurrogate {
   /// `hess` is too.
   void lengthDerivatives(const double* q_s, double& length, double* grad, double* hess) const;
 
+  /// Whether `other` spans the same coordinates over the same fitting box (centre and
+  /// half-width): then lengthDerivativesShared can evaluate both from one set of tables.
+  bool sameBox(const PathSurrogate& other) const;
+  /// lengthDerivatives (no Hessian) of n surrogates with the same box (sameBox), at the same
+  /// q_s: length[k] and grad[k * n_s ...]. The Chebyshev tables are built once, up to the
+  /// largest degree; results equal the individual evaluations bit for bit.
+  static void lengthDerivativesShared(const PathSurrogate* const* surrogates, int n,
+                                      const double* q_s, double* length, double* grad);
+
   /// L(q_s), m.
   template <class T>
   T length(const VectorX<T>& q_s) const;

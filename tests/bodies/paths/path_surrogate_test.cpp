@@ -157,6 +157,64 @@ TEST(PathSurrogate, NestedHessianMatchesTermByTermAndFiniteDifferences) {
   }
 }
 
+TEST(PathSurrogate, SharedTablesGiveTheIndividualValuesExactly) {
+  // lengthDerivativesShared over surrogates of several degrees on one box equals
+  // lengthDerivatives of each, bit for bit, and its gradient matches central differences
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(-0.05, 0.05);
+  for (int ns = 1; ns <= 4; ++ns) {
+    std::vector<PathSurrogate> sur;
+    std::vector<int> idx;
+    for (int i = 0; i < ns; ++i) idx.push_back(i);
+    for (int d : {0, 3, 7, 2}) {
+      PathSurrogateSpec s;
+      s.muscle = "m" + std::to_string(d);
+      for (int i = 0; i < ns; ++i) {
+        s.coordinates.push_back(std::string(1, static_cast<char>('a' + i)));
+        s.center.push_back(0.1 * i - 0.2);
+        s.half_width.push_back(0.6 + 0.2 * i);
+      }
+      s.degree = d;
+      for (int t = 0; t < numPolynomialTerms(ns, d); ++t) s.coefficients.push_back(U(rng));
+      sur.emplace_back(s, idx);
+    }
+    std::vector<const PathSurrogate*> ptr;
+    for (const auto& p : sur) ptr.push_back(&p);
+    EXPECT_TRUE(sur[0].sameBox(sur[2]));
+    const double q[4] = {0.3, -0.7, 0.5, 0.1};
+    double L[4], g[16];
+    PathSurrogate::lengthDerivativesShared(ptr.data(), 4, q, L, g);
+    for (int k = 0; k < 4; ++k) {
+      double Lk, gk[4];
+      sur[k].lengthDerivatives(q, Lk, gk, nullptr);
+      EXPECT_EQ(L[k], Lk) << ns << " " << k;
+      for (int i = 0; i < ns; ++i) {
+        EXPECT_EQ(g[k * ns + i], gk[i]) << ns << " " << k << " " << i;
+        double qp[4], qm[4], Lp[4], Lm[4], gp[16], gm[16];
+        std::copy(q, q + 4, qp);
+        std::copy(q, q + 4, qm);
+        qp[i] += 1e-6;
+        qm[i] -= 1e-6;
+        PathSurrogate::lengthDerivativesShared(ptr.data(), 4, qp, Lp, gp);
+        PathSurrogate::lengthDerivativesShared(ptr.data(), 4, qm, Lm, gm);
+        const double fd = (Lp[k] - Lm[k]) / 2e-6;
+        EXPECT_LE(std::abs(g[k * ns + i] - fd), 1e-6 * std::max(1.0, std::abs(fd)));
+      }
+    }
+  }
+  PathSurrogateSpec other;
+  other.muscle = "other";
+  other.coordinates = {"a"};
+  other.center = {0.0};
+  other.half_width = {0.9};
+  other.degree = 1;
+  other.coefficients = {0.1, 0.2};
+  const PathSurrogate o(other, std::vector<int>{0});
+  PathSurrogateSpec one = other;
+  one.half_width = {0.6};
+  EXPECT_FALSE(o.sameBox(PathSurrogate(one, std::vector<int>{0})));
+}
+
 TEST(PathFitting, FitsAKinkedThreeCoordinatePathWithinOneMillimetre) {
   const SkeletonModel m = makeGaitModel({.spline_knees = true, .non_diagonal_inertia = false,
                                          .offset_frames = false});
