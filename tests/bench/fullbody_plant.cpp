@@ -4,9 +4,17 @@
 /// 77 controls) at one collocation node (plain main, prints medians and minima over repeats):
 ///  - the dynamics xdot = f(w) (targets: <= 20 us) and its sparse Jacobian (<= 500 us);
 ///  - the metabolic_rate output (Bhargava 2004, summed over the muscles) and its Jacobian;
-///  - for orientation, parts of the dynamics: the 54 path surrogates (length and gradient, in
-///    double and in Dual), the 54 muscles' tendon-force rates, the kinematics with the contact
-///    forces, and the skeleton's forward dynamics alone.
+///  - for orientation, parts of the dynamics: the 54 path surrogates (length and gradient, one
+///    by one in double and in Dual, and grouped by coordinate box as the dynamics evaluates
+///    them), the 54 muscles' tendon-force rates, the kinematics with the contact forces, and
+///    the skeleton's forward dynamics alone (the dynamics reuses its kinematics).
+/// Figures on the 2-core shared development machine (Dec 2026, 6 back-to-back runs each,
+/// median of the medians / min of the minima; "before" = the plant-speed merge): f(w) 26.6 ->
+/// 20.1 us (min 24.1 -> 18.6), f(w) + Jacobian 329 -> 252 us; parts: surrogates one by one
+/// ~7.2 us min, grouped as in f(w) 5.7 us min; muscle rates 8.0 -> 7.0, kinematics and
+/// contacts 3.1 -> 2.2, forward dynamics 4.6 -> 3.1 (mins). The rest of f(w) is the activation
+/// rates, passive moments and the plant's glue. Under load the medians rise by up to 1.5x:
+/// compare builds back to back, not with these numbers.
 /// The nodes are standing-like states (default pose lowered 1 mm into the ground, small
 /// velocities, varied activations and excitations, tendon forces near equilibrium); each sample
 /// times a fixed number of evaluations cycling through `kStates` nodes. Usage:
@@ -18,6 +26,7 @@
 #include <random>
 #include <vector>
 
+#include "bodies/models/surrogate_path_model.hpp"
 #include "bodies/skeleton/skeleton_algorithms.hpp"
 #include "tasks/musculoskeletal/musculoskeletal_setup.hpp"
 #include "tasks/musculoskeletal/static_equilibrium.hpp"
@@ -145,6 +154,31 @@ int main(int argc, char** argv) {
            }
            g_sink = g_sink + acc;
          }), 0.0);
+  {
+    // as the dynamics evaluates them: muscles on the same box share the Chebyshev tables
+    std::vector<std::vector<const bodies::PathSurrogate*>> groups;
+    for (const auto& path : s.paths) {
+      const auto* sp = dynamic_cast<const bodies::SurrogatePathModel*>(path.get());
+      if (!sp) continue;
+      auto it = std::find_if(groups.begin(), groups.end(),
+                             [&](const auto& G) { return G[0]->sameBox(sp->surrogate()); });
+      if (it == groups.end()) it = groups.insert(it, std::vector<const bodies::PathSurrogate*>{});
+      it->push_back(&sp->surrogate());
+    }
+    std::printf("  path surrogates: %zu groups of the same coordinates and box\n", groups.size());
+    double Ls[64], gs[64 * bodies::PathSurrogate::kMaxSpanned];
+    report("  path surrogates, grouped (double, as f(w))", time(2000, [&](int k) {
+             double acc = 0.0;
+             for (const auto& G : groups) {
+               const auto& sp = G[0]->coordinates();
+               for (size_t j = 0; j < sp.size(); ++j) qs[j] = nodes[k][pl.x(sp[j])];
+               bodies::PathSurrogate::lengthDerivativesShared(G.data(), static_cast<int>(G.size()),
+                                                              qs, Ls, gs);
+               acc += Ls[0] + gs[0];
+             }
+             g_sink = g_sink + acc;
+           }), 0.0);
+  }
   report("  path surrogates, L and dL/dq (Dual, 1 chunk)", time(500, [&](int k) {
            double acc = 0.0;
            Dual L;
