@@ -749,10 +749,13 @@ int importOsimMain(int argc, char** argv) {
   const char* usage =
       "usage: dynopt import-osim IN.osim -o OUT.yaml [--add-foot-contacts] "
       "[--contacts-from OTHER.osim] [--fit-range-deg GLOB=MIN,MAX ...] [--fit-range GLOB=MIN,MAX "
-      "...] [--no-fit]\n";
+      "...] [--fit-target FRACTION] [--no-fit]\n"
+      "  --fit-target: the path surrogates' validation error must stay below FRACTION x the\n"
+      "  fit tolerance (path_fitting.target_fraction, default 0.5; in (0, 1])\n";
   std::string in, out, contacts_from;
   std::vector<std::pair<std::string, bool>> fit_ranges;  // (text, degrees)
   bool add_feet = false, fit = true;
+  std::string fit_target;  // as given (recorded in the file's provenance line)
   int i = 1;
   if (i < argc && std::string(argv[i]) == "import-osim") ++i;
   for (; i < argc; ++i) {
@@ -777,6 +780,19 @@ int importOsimMain(int argc, char** argv) {
         return 2;
       }
       fit_ranges.emplace_back(argv[i], a == "--fit-range-deg");
+    } else if (a == "--fit-target") {
+      if (++i >= argc) {
+        std::cerr << usage;
+        return 2;
+      }
+      fit_target = argv[i];
+      char* end = nullptr;
+      const double f = std::strtod(fit_target.c_str(), &end);
+      if (end == fit_target.c_str() || *end != '\0' || !(f > 0.0 && f <= 1.0)) {
+        std::cerr << "import-osim: --fit-target '" << fit_target
+                  << "': expected a number in (0, 1]\n";
+        return 2;
+      }
     } else if (a == "--no-fit") {
       fit = false;
     } else if (a == "-h" || a == "--help") {
@@ -806,6 +822,10 @@ int importOsimMain(int argc, char** argv) {
     if (!contacts_from.empty())
       cmd += " --contacts-from " + fs::path(contacts_from).filename().string();
     for (const auto& [t, deg] : fit_ranges) cmd += (deg ? " --fit-range-deg " : " --fit-range ") + t;
+    if (!fit_target.empty()) {
+      cmd += " --fit-target " + fit_target;
+      d.path_fitting.target_fraction = std::strtod(fit_target.c_str(), nullptr);
+    }
     applyFitRanges(d, fit_ranges);
     d.notes.push_back("Converted from the OpenSim model " + fs::path(in).filename().string() +
                       " (opensim-org/opensim-models, CC BY 3.0) with: " + cmd);

@@ -49,7 +49,8 @@ const std::vector<std::string> kFullbodyArgs = {
     "--fit-range-deg", "hip_rotation_?=-45,45",
     "--fit-range-deg", "lumbar_extension=-75,25",
     "--fit-range-deg", "lumbar_bending=-45,45",
-    "--fit-range-deg", "lumbar_rotation=-45,45"};
+    "--fit-range-deg", "lumbar_rotation=-45,45",
+    "--fit-target", "0.8"};
 const std::vector<std::string> kPlanarArgs = {"--contacts-from", kJumper, "--fit-range-deg",
                                               "hip_flexion_?=-30,90"};
 
