@@ -28,8 +28,6 @@ namespace {
 
 bool startsWith(const std::string& s, const char* p) { return s.rfind(p, 0) == 0; }
 
-double num(double v) { return std::isfinite(v) ? v : std::nan(""); }
-
 /// JSON number or null for non-finite values.
 ordered_json jnum(double v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr); }
 
