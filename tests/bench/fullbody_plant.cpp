@@ -8,13 +8,16 @@
 ///    by one in double and in Dual, and grouped by coordinate box as the dynamics evaluates
 ///    them), the 54 muscles' tendon-force rates, the kinematics with the contact forces, and
 ///    the skeleton's forward dynamics alone (the dynamics reuses its kinematics).
-/// Figures on the 2-core shared development machine (Dec 2026, 6 back-to-back runs each,
-/// median of the medians / min of the minima; "before" = the plant-speed merge): f(w) 26.6 ->
-/// 20.1 us (min 24.1 -> 18.6), f(w) + Jacobian 329 -> 252 us; parts: surrogates one by one
-/// ~7.2 us min, grouped as in f(w) 5.7 us min; muscle rates 8.0 -> 7.0, kinematics and
-/// contacts 3.1 -> 2.2, forward dynamics 4.6 -> 3.1 (mins). The rest of f(w) is the activation
-/// rates, passive moments and the plant's glue. Under load the medians rise by up to 1.5x:
-/// compare builds back to back, not with these numbers.
+/// Figures on the 2-core shared development machine (Dec 2026, runs of this binary and of the
+/// one before the second plant-speed pass back to back, each with the model file it shipped
+/// with; other tenants keep the load near 1): f(w) median of the run medians 19 us (range
+/// 17.4-25.1 over 9 runs) against ~30 us (25.8-37.9) before, ratio ~0.65; f(w) + Jacobian
+/// 230-320 us against 295-460. Of that pass: shared surrogate tables per coordinate box, a
+/// Halley first step in the fibre-velocity solve, -O3 for the plant kernels and the full-body
+/// surrogates refitted at 0.8 of the 1 mm tolerance (6996 -> 4996 terms). Parts (medians, quiet
+/// run): surrogates grouped as in f(w) 7.0 us, muscle rates 8.8, kinematics and contacts 2.8,
+/// forward dynamics 4.4. Under load the medians rise by up to 1.5x: compare builds back to
+/// back, not with these numbers.
 /// The nodes are standing-like states (default pose lowered 1 mm into the ground, small
 /// velocities, varied activations and excitations, tendon forces near equilibrium); each sample
 /// times a fixed number of evaluations cycling through `kStates` nodes. Usage:

@@ -53,8 +53,12 @@ struct TempDir {
 TEST(JawCycle, MidFrequencyCycleConvergesWithCollocation) {
   TempDir tmp;
   const fs::path out = tmp.path / "run";
+  // The shipped guess is this task's solution; Ipopt's default bound push (1e-2 instead of the
+  // task's 1e-8) moves it 1 % of each range off the bounds, to infeasibility ~2, so the solve
+  // has to find the cycle again (~600 iterations, ~6 s).
   const int code = run("run " + kSrc + "/configs/speech/jaw_cycle.yaml -o " + out.string() +
-                           " --set solver.progress=false",
+                           " --set solver.progress=false --set solver.ipopt.bound_push=0.01"
+                           " --set solver.ipopt.bound_frac=0.01",
                        tmp.path / "run.log");
   ASSERT_EQ(code, 0) << readFile(tmp.path / "run.log");
   const json s = readJson(out / "summary.json");
