@@ -1,6 +1,12 @@
 /// \file path_surrogate.cpp
 /// PathSurrogate construction, the canonical term order, and the only instantiation of the
 /// evaluation templates.
+// GCC 12 at -O3 (this file is one of the plant kernels built with -O3) reports a bogus
+// -Wstringop-overread from inside std::map<std::vector<std::uint8_t>, int>'s key comparisons in
+// PathSurrogate::init(); the warning is silenced for this file only.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wstringop-overread"
+#endif
 #include <algorithm>
 #include <cmath>
 #include <map>
