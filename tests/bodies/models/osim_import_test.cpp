@@ -183,6 +183,16 @@ TEST(OsimImport, ErrorsNameTheFile) {
   EXPECT_THROW(importOsim(path + ".missing"), InputError);
 }
 
+TEST(OsimImport, FitTargetMustBeAFractionInZeroOne) {
+  // checked before the input is read: bad values exit 2 and write nothing
+  const std::string out = (fs::temp_directory_path() / "dynopt_fit_target.yaml").string();
+  fs::remove(out);
+  for (const char* bad : {"abc", "0", "-0.5", "1.5", "0.8x", ""})
+    EXPECT_EQ(runImport("no_such_model.osim", out, {"--fit-target", bad}), 2) << bad;
+  EXPECT_EQ(runImport("no_such_model.osim", out, {"--fit-target"}), 2);
+  EXPECT_FALSE(fs::exists(out));
+}
+
 void checkShipped(const std::string& file, int coords, int muscles, int contacts) {
   const std::string path = kModels + "/" + file;
   ASSERT_TRUE(fs::exists(path)) << path;
