@@ -140,6 +140,16 @@ struct IntegratorStats {
   long steps = 0;
   long rhs_evals = 0;
   double seconds = 0.0;   ///< wall time inside integrate()
+
+  /// Adds another integrator's counters (seconds add up as time spent, not wall time).
+  IntegratorStats& operator+=(const IntegratorStats& o) {
+    integrations += o.integrations;
+    failures += o.failures;
+    steps += o.steps;
+    rhs_evals += o.rhs_evals;
+    seconds += o.seconds;
+    return *this;
+  }
 };
 
 class CvodesIntegrator {

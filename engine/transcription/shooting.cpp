@@ -969,14 +969,7 @@ ShootingStats ShootingTranscription::stats() const {
   s.evaluations = impl_->evaluations_;
   s.failed_evaluations = impl_->failed_;
   s.integrator = impl_->integ_->stats();
-  for (const auto& w : impl_->workers_) {  // counters summed; seconds are thread time summed
-    const IntegratorStats& o = w->stats();
-    s.integrator.integrations += o.integrations;
-    s.integrator.failures += o.failures;
-    s.integrator.steps += o.steps;
-    s.integrator.rhs_evals += o.rhs_evals;
-    s.integrator.seconds += o.seconds;
-  }
+  for (const auto& w : impl_->workers_) s.integrator += w->stats();  // thread times summed
   return s;
 }
 const std::string& ShootingTranscription::lastFailure() const { return impl_->last_failure_; }
