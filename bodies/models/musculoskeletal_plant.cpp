@@ -75,7 +75,12 @@ struct MusculoskeletalPlant::Core {
   Bhargava2004Metabolics bhargava;
   Umberger2003Metabolics umberger_model;
   double basal = 0.0;  // W
-  std::vector<int> muscle_row;  // offset of muscle m's tendon-rate row (2 + 2 k values)
+  /// Offset of muscle m's tendon-rate row in DynWs::muscle_jac (2 + 2 k values; none for a
+  /// rigid tendon: muscle_row[m + 1] == muscle_row[m]).
+  std::vector<int> muscle_row;
+  std::vector<char> rigid;   // per muscle: rigid tendon (no ft/ state)
+  std::vector<int> ft_slot;  // per muscle: index among the tendon-force states, -1 if rigid
+  int ne = 0;                // number of tendon-force states (elastic tendons)
   /// Muscles whose paths are polynomial surrogates over the same coordinates and box: the
   /// value path evaluates each group with one set of Chebyshev tables
   /// (PathSurrogate::lengthDerivativesShared; same values as one by one).
@@ -105,13 +110,28 @@ struct MusculoskeletalPlant::Core {
     return r;
   }
 
-  int nx() const { return 2 * nq + 2 * nm; }
+  /// Rigid tendon: F^T (N) of muscle m and its derivatives d/d(a, l^MT, v^MT) (into d[0..2]).
+  double rigidForceDerivatives(int m, double a, double L, double Ldot, double* d) const {
+    static_assert(kChunk >= 3);
+    Dual x[3] = {Dual(a), Dual(L), Dual(Ldot)};
+    for (int i = 0; i < 3; ++i) {
+      x[i].derivatives().setZero();
+      x[i].derivatives()(i) = 1.0;
+    }
+    const Dual f = muscles[m].calcRigidTendonForce(x[0], x[1], x[2]);
+    for (int i = 0; i < 3; ++i) d[i] = f.derivatives()(i);
+    return f.value();
+  }
+
+  int nx() const { return 2 * nq + nm + ne; }
   int nu() const { return nm + nr + (implicit ? nq : 0); }
   int nw() const { return 1 + nx() + nu(); }
   int iq(int i) const { return 1 + i; }
   int iv(int i) const { return 1 + nq + i; }
   int ia(int m) const { return 1 + 2 * nq + m; }
-  int ift(int m) const { return 1 + 2 * nq + nm + m; }
+  int ift(int m) const { return 1 + 2 * nq + nm + ft_slot[m]; }  // elastic tendons only
+  /// The variable the muscle's tendon force depends on besides (q, v): F~T, or a (rigid).
+  int fcol(int m) const { return rigid[m] ? ia(m) : ift(m); }
   int ie(int m) const { return 1 + nx() + m; }
   int ir(int k) const { return 1 + nx() + nm + k; }
   int iqdd(int i) const { return 1 + nx() + nm + nr + i; }
@@ -131,7 +151,8 @@ struct MusculoskeletalPlant::Core {
     }
   }
 
-  /// Muscle m: returns dF~T/dt and adds r F^T to tau_s (spanned coordinates, local order).
+  /// Muscle m: returns dF~T/dt (0 for a rigid tendon) and sets tau_s = r F^T (spanned
+  /// coordinates, local order); `ft` is not used for a rigid tendon.
   template <class T>
   T muscleLocal(int m, const T& a, const T& ft, const T* qs, const T* vs, T* tau_s,
                 MuscleOutputs<T>* out = nullptr) const {
@@ -142,6 +163,12 @@ struct MusculoskeletalPlant::Core {
     paths[m]->lengthAndGradient(qs, L, grad);
     T Ldot = T(0.0);
     for (int j = 0; j < k; ++j) Ldot += grad[j] * vs[j];
+    if (rigid[m]) {
+      const T F = out ? (*out = muscles[m].calcRigid(a, L, Ldot)).tendon_force
+                      : muscles[m].calcRigidTendonForce(a, L, Ldot);
+      for (int j = 0; j < k; ++j) tau_s[j] = -grad[j] * F;
+      return T(0.0);
+    }
     const double F0 = muscles[m].parameters().max_isometric_force;
     for (int j = 0; j < k; ++j) tau_s[j] = -grad[j] * (F0 * ft);
     if (out) {
@@ -204,8 +231,9 @@ struct DynWs final : FunctionWorkspace {
   std::vector<double> path_length, path_grad;  // grouped muscles' L and dL/dq_s (16 per muscle)
 };
 
-/// tau (generalised forces except the skeleton's own) and muscle rates at w, in double; leaves
-/// the kinematics at (q, v) in ws.sk (for the forward dynamics).
+/// tau (generalised forces except the skeleton's own) and the tendon-force rates at w (ftdot,
+/// one per ft/ state), in double; leaves the kinematics at (q, v) in ws.sk (for the forward
+/// dynamics).
 void computeForces(const Core& c, DynWs& ws, const double* w, double* ftdot) {
   for (int i = 0; i < c.nq; ++i) {
     ws.q[i] = w[c.iq(i)];
@@ -233,17 +261,24 @@ void computeForces(const Core& c, DynWs& ws, const double* w, double* ftdot) {
       const double* grad = ws.path_grad.data() + 16 * m;
       double Ldot = 0.0;
       for (size_t j = 0; j < sp.size(); ++j) Ldot += grad[j] * ws.v[sp[j]];
+      if (c.rigid[m]) {
+        const double F = c.muscles[m].calcRigidTendonForce(w[c.ia(m)], ws.path_length[m], Ldot);
+        for (size_t j = 0; j < sp.size(); ++j) ws.tau[sp[j]] += -grad[j] * F;
+        continue;
+      }
       const double F0 = c.muscles[m].parameters().max_isometric_force, ft = w[c.ift(m)];
       for (size_t j = 0; j < sp.size(); ++j) ws.tau[sp[j]] += -grad[j] * (F0 * ft);
-      ftdot[m] = c.muscles[m].calcNormTendonForceDerivative(w[c.ia(m)], ft, ws.path_length[m],
-                                                            Ldot);
+      ftdot[c.ft_slot[m]] = c.muscles[m].calcNormTendonForceDerivative(
+          w[c.ia(m)], ft, ws.path_length[m], Ldot);
       continue;
     }
     for (size_t j = 0; j < sp.size(); ++j) {
       qs[j] = ws.q[sp[j]];
       vs[j] = ws.v[sp[j]];
     }
-    ftdot[m] = c.muscleLocal(m, w[c.ia(m)], w[c.ift(m)], qs, vs, ts);
+    const double ft = c.rigid[m] ? 0.0 : w[c.ift(m)];
+    const double r = c.muscleLocal(m, w[c.ia(m)], ft, qs, vs, ts);
+    if (!c.rigid[m]) ftdot[c.ft_slot[m]] = r;
     for (size_t j = 0; j < sp.size(); ++j) ws.tau[sp[j]] += ts[j];
   }
   forwardKinematics(c.skel, ws.sk, InVector<double>(ws.q), InVector<double>(ws.v));
@@ -252,10 +287,12 @@ void computeForces(const Core& c, DynWs& ws, const double* w, double* ftdot) {
 
 
 /// Reserve, passive and muscle generalised forces into ws.tau (overwritten; the contacts are
-/// not included) and their derivatives d tau/d(q, v, F~T) into ws.dtau_* (overwritten); muscle
-/// rates dF~T/dt into ftdot and their rows d(dF~T/dt)/d(a, F~T, q_s, v_s) into ws.muscle_jac.
-/// Each muscle: AD over (a, F~T, l, dl/dt) chained with the path's gradient g and Hessian H,
-/// d(dl/dt)/dq_s = H v_s, d(dl/dt)/dv_s = g; tau_s = -g F0 F~T.
+/// not included) and their derivatives d tau/d(q, v, Core::fcol) into ws.dtau_* (overwritten;
+/// column m of dtau_dft is d tau / d F~T_m, or d tau / d a_m for a rigid tendon); tendon-force
+/// rates dF~T/dt into ftdot (one per ft/ state) and their rows d(dF~T/dt)/d(a, F~T, q_s, v_s)
+/// into ws.muscle_jac. Each muscle: AD over (a, F~T, l, dl/dt) chained with the path's gradient
+/// g and Hessian H, d(dl/dt)/dq_s = H v_s, d(dl/dt)/dv_s = g; tau_s = -g F0 F~T (elastic) or
+/// -g F^T(a, l, dl/dt) (rigid).
 void forcesAndJacobians(const Core& c, DynWs& ws, const double* w, double* ftdot) {
   for (int i = 0; i < c.nq; ++i) {
     ws.q[i] = w[c.iq(i)];
@@ -290,8 +327,27 @@ void forcesAndJacobians(const Core& c, DynWs& ws, const double* w, double* ftdot
     c.paths[m]->lengthGradientHessian(qs, L, g, H);
     double Ldot = 0.0;
     for (int j = 0; j < k; ++j) Ldot += g[j] * vs[j];
+    if (c.rigid[m]) {
+      // tau_j = -g_j F(a, L, Ldot): d/dq_i = -H_ji F - g_j (F_L g_i + F_Ld (H v)_i),
+      // d/dv_i = -g_j F_Ld g_i, d/da = -g_j F_a
+      const double F = c.rigidForceDerivatives(m, w[c.ia(m)], L, Ldot, dm);
+      double Hv[16];
+      for (int i = 0; i < k; ++i) {
+        Hv[i] = 0.0;
+        for (int l = 0; l < k; ++l) Hv[i] += H[i * k + l] * vs[l];
+      }
+      for (int j = 0; j < k; ++j) {
+        for (int i = 0; i < k; ++i) {
+          ws.dtau_dq(sp[j], sp[i]) -= F * H[j * k + i] + g[j] * (dm[1] * g[i] + dm[2] * Hv[i]);
+          ws.dtau_dv(sp[j], sp[i]) -= g[j] * dm[2] * g[i];
+        }
+        ws.tau[sp[j]] -= g[j] * F;
+        ws.dtau_dft(sp[j], m) -= g[j] * dm[0];
+      }
+      continue;
+    }
     const double ft = w[c.ift(m)];
-    ftdot[m] = c.muscleRateDerivatives(m, w[c.ia(m)], ft, L, Ldot, dm);
+    ftdot[c.ft_slot[m]] = c.muscleRateDerivatives(m, w[c.ia(m)], ft, L, Ldot, dm);
     double* row = ws.muscle_jac.data() + c.muscle_row[m];
     row[0] = dm[0];
     row[1] = dm[1];
@@ -352,7 +408,7 @@ class Dynamics final : public PointFunction {
       for (int i = 0; i < c0.nq; ++i) {
         for (int j = 0; j < c0.nq; ++j) p.emplace_back(c0.nq + i, c0.iq(j));
         for (int j = 0; j < c0.nq; ++j) p.emplace_back(c0.nq + i, c0.iv(j));
-        for (int m = 0; m < c0.nm; ++m) p.emplace_back(c0.nq + i, c0.ift(m));
+        for (int m = 0; m < c0.nm; ++m) p.emplace_back(c0.nq + i, c0.fcol(m));
         for (int k = 0; k < c0.nr; ++k) p.emplace_back(c0.nq + i, c0.ir(k));
       }
     } else {
@@ -363,7 +419,8 @@ class Dynamics final : public PointFunction {
       p.emplace_back(2 * c0.nq + m, c0.ie(m));
     }
     for (int m = 0; m < c0.nm; ++m) {
-      const int row = 2 * c0.nq + c0.nm + m;
+      if (c0.rigid[m]) continue;
+      const int row = 2 * c0.nq + c0.nm + c0.ft_slot[m];
       p.emplace_back(row, c0.ia(m));
       p.emplace_back(row, c0.ift(m));
       for (int j : c0.paths[m]->spannedCoordinates()) p.emplace_back(row, c0.iq(j));
@@ -463,7 +520,7 @@ class ImplicitResidual final : public PointFunction {
     for (int i = 0; i < k.nq; ++i) {
       for (int j = 0; j < k.nq; ++j) p.emplace_back(i, k.iq(j));
       for (int j = 0; j < k.nq; ++j) p.emplace_back(i, k.iv(j));
-      for (int m = 0; m < k.nm; ++m) p.emplace_back(i, k.ift(m));
+      for (int m = 0; m < k.nm; ++m) p.emplace_back(i, k.fcol(m));
       for (int r = 0; r < k.nr; ++r) p.emplace_back(i, k.ir(r));
       for (int j = 0; j < k.nq; ++j) p.emplace_back(i, k.iqdd(j));
     }
@@ -553,10 +610,24 @@ MusculoskeletalPlant::MusculoskeletalPlant(const ModelDescription& model,
     it->surrogates.push_back(s);
     c->in_path_group[m] = 1;
   }
+  c->rigid.assign(c->nm, 0);
+  c->ft_slot.assign(c->nm, -1);
+  for (size_t k = 0; k < opt.rigid_tendons.size(); ++k) {
+    const std::string& pat = opt.rigid_tendons[k];
+    bool any = false;
+    for (int m = 0; m < c->nm; ++m)
+      if (globMatch(pat, c->muscle_names[m])) c->rigid[m] = 1, any = true;
+    if (!any)  // "rigid_tendons[k]: " prefix: the task reader reports it at that key
+      throw InputError("rigid_tendons[" + std::to_string(k) + "]: no muscle matches '" + pat +
+                       "'" + didYouMean(pat, c->muscle_names));
+  }
+  for (int m = 0; m < c->nm; ++m)
+    if (!c->rigid[m]) c->ft_slot[m] = c->ne++;
   c->muscle_row.assign(1, 0);
   for (int m = 0; m < c->nm; ++m)
-    c->muscle_row.push_back(c->muscle_row.back() +
-                            2 + 2 * static_cast<int>(c->paths[m]->spannedCoordinates().size()));
+    c->muscle_row.push_back(
+        c->muscle_row.back() +
+        (c->rigid[m] ? 0 : 2 + 2 * static_cast<int>(c->paths[m]->spannedCoordinates().size())));
   std::map<std::string, int> group_index;
   for (const auto& cs : model.contacts) {
     c->contacts.emplace_back(cs.parameters);
@@ -606,7 +677,7 @@ MusculoskeletalPlant::MusculoskeletalPlant(const ModelDescription& model,
   for (int m = 0; m < c->nm; ++m)
     states_.push_back(var("a/" + c->muscle_names[m], "-", opt.min_excitation, 1.0, 1.0));
   for (int m = 0; m < c->nm; ++m)
-    states_.push_back(var("ft/" + c->muscle_names[m], "-", 0.0, 5.0, 1.0));
+    if (!c->rigid[m]) states_.push_back(var("ft/" + c->muscle_names[m], "-", 0.0, 5.0, 1.0));
   for (int m = 0; m < c->nm; ++m)
     controls_.push_back(var("e/" + c->muscle_names[m], "-", opt.min_excitation, 1.0, 1.0));
   for (int k = 0; k < c->nr; ++k)
@@ -644,6 +715,10 @@ const SkeletonModel& MusculoskeletalPlant::skeleton() const { return core_->skel
 int MusculoskeletalPlant::numCoordinates() const { return core_->nq; }
 int MusculoskeletalPlant::numMuscles() const { return core_->nm; }
 int MusculoskeletalPlant::numContacts() const { return core_->nc; }
+bool MusculoskeletalPlant::rigidTendon(int m) const { return core_->rigid.at(m) != 0; }
+int MusculoskeletalPlant::tendonStateIndex(int m) const {
+  return core_->rigid.at(m) ? -1 : core_->ift(m) - 1;
+}
 double MusculoskeletalPlant::totalMass() const { return core_->skel.totalMass(); }
 
 std::vector<std::string> MusculoskeletalPlant::outputNames() const { return output_names_; }
@@ -664,6 +739,7 @@ std::string MusculoskeletalPlant::summary() const {
      << core_->skel.totalMass() << " kg, metabolics "
      << (core_->umberger ? "umberger2003" : "bhargava2004")
      << (core_->implicit ? ", implicit multibody dynamics" : "");
+  if (core_->ne < core_->nm) os << ", " << core_->nm - core_->ne << " rigid tendons";
   return os.str();
 }
 
@@ -692,7 +768,7 @@ class Outputs final : public PointFunction {
       auto muscleCols = [&](int m) {
         cols.insert(k.ie(m));
         cols.insert(k.ia(m));
-        cols.insert(k.ift(m));
+        if (!k.rigid[m]) cols.insert(k.ift(m));
         for (int j : k.paths[m]->spannedCoordinates()) {
           cols.insert(k.iq(j));
           cols.insert(k.iv(j));
@@ -713,14 +789,25 @@ class Outputs final : public PointFunction {
             cols.insert(k.iv(j));
           }
           break;
-        case OutSpec::MuscleForce: cols.insert(k.ift(s.index)); break;
+        case OutSpec::MuscleForce:
+          if (!k.rigid[s.index]) {
+            cols.insert(k.ift(s.index));
+          } else {
+            cols.insert(k.ia(s.index));
+            for (int j : k.paths[s.index]->spannedCoordinates()) {
+              cols.insert(k.iq(j));
+              cols.insert(k.iv(j));
+            }
+          }
+          break;
         case OutSpec::MetabolicMuscle: muscleCols(s.index); break;
         default:
           for (int m = 0; m < k.nm; ++m) muscleCols(m);
       }
       for (int cidx : cols) p.emplace_back(static_cast<int>(r), cidx);
       kin_ = kin_ || s.kind <= OutSpec::MarkerVel;
-      met_ = met_ || (s.kind >= OutSpec::Metabolic);
+      met_ = met_ || (s.kind >= OutSpec::Metabolic) ||
+             (s.kind == OutSpec::MuscleForce && k.rigid[s.index]);
     }
     setJacobianSparsity(std::move(p));
   }
@@ -779,6 +866,9 @@ class Outputs final : public PointFunction {
         case OutSpec::MetabolicMuscle:
           if (s.index == m) y[r] += rates.total;
           break;
+        case OutSpec::MuscleForce:  // rigid tendons (elastic: F0 F~T, set by the caller)
+          if (s.index == m && k.rigid[m]) y[r] += mo.tendon_force;
+          break;
         case OutSpec::MetabolicTerm:
           y[r] += s.axis == 0 ? rates.activation_heat
                   : s.axis == 1 ? rates.maintenance_heat
@@ -792,9 +882,14 @@ class Outputs final : public PointFunction {
   bool needsMuscle(int m) const {
     for (const auto& s : specs_)
       if (s.kind == OutSpec::Metabolic || s.kind == OutSpec::MetabolicBasal ||
-          s.kind == OutSpec::MetabolicTerm || (s.kind == OutSpec::MetabolicMuscle && s.index == m))
+          s.kind == OutSpec::MetabolicTerm || (s.kind == OutSpec::MetabolicMuscle && s.index == m) ||
+          (s.kind == OutSpec::MuscleForce && s.index == m && c_->rigid[m]))
         return true;
     return false;
+  }
+  /// Rows computed by muscleOutputs (metabolic rows and rigid-tendon muscle forces).
+  bool muscleRow(const OutSpec& s) const {
+    return s.kind >= OutSpec::Metabolic || (s.kind == OutSpec::MuscleForce && c_->rigid[s.index]);
   }
   void doEval(FunctionWorkspace* b, const double* w, double* y) const override {
     auto& ws = static_cast<Ws&>(*b);
@@ -802,7 +897,7 @@ class Outputs final : public PointFunction {
     for (size_t r = 0; r < specs_.size(); ++r) {
       y[r] = 0.0;
       if (specs_[r].kind == OutSpec::MetabolicBasal) y[r] = k.basal;
-      if (specs_[r].kind == OutSpec::MuscleForce)
+      if (specs_[r].kind == OutSpec::MuscleForce && !k.rigid[specs_[r].index])
         y[r] = k.muscles[specs_[r].index].parameters().max_isometric_force * w[k.ift(specs_[r].index)];
     }
     if (kin_) {
@@ -819,7 +914,8 @@ class Outputs final : public PointFunction {
         if (!needsMuscle(m)) continue;
         const auto& sp = k.paths[m]->spannedCoordinates();
         for (size_t j = 0; j < sp.size(); ++j) qs[j] = w[k.iq(sp[j])], vs[j] = w[k.iv(sp[j])];
-        muscleOutputs(k, m, w[k.ie(m)], w[k.ia(m)], w[k.ift(m)], qs, vs, y, 1.0);
+        muscleOutputs(k, m, w[k.ie(m)], w[k.ia(m)], k.rigid[m] ? 0.0 : w[k.ift(m)], qs, vs, y,
+                      1.0);
       }
     }
   }
@@ -832,7 +928,7 @@ class Outputs final : public PointFunction {
     // dense scratch rows
     ws.dense.assign(specs_.size() * static_cast<size_t>(nw), 0.0);
     for (size_t r = 0; r < specs_.size(); ++r)
-      if (specs_[r].kind == OutSpec::MuscleForce)
+      if (specs_[r].kind == OutSpec::MuscleForce && !k.rigid[specs_[r].index])
         ws.dense[r * nw + k.ift(specs_[r].index)] =
             k.muscles[specs_[r].index].parameters().max_isometric_force;
     if (kin_) {
@@ -868,23 +964,24 @@ class Outputs final : public PointFunction {
         if (!needsMuscle(m)) continue;
         const auto& sp = k.paths[m]->spannedCoordinates();
         const int ns = static_cast<int>(sp.size());
-        std::vector<int> idx = {k.ie(m), k.ia(m), k.ift(m)};
+        // (e, a, F~T, q_s, v_s); a rigid tendon has no F~T input (-1: not seeded)
+        std::vector<int> idx = {k.ie(m), k.ia(m), k.rigid[m] ? -1 : k.ift(m)};
         for (int j : sp) idx.push_back(k.iq(j));
         for (int j : sp) idx.push_back(k.iv(j));
         const int n = static_cast<int>(idx.size());
         Dual in[3 + 32];
         for (int cst = 0; cst < n; cst += kChunk) {
           for (int i = 0; i < n; ++i) {
-            in[i] = Dual(w[idx[i]]);
+            in[i] = Dual(idx[i] < 0 ? 0.0 : w[idx[i]]);
             in[i].derivatives().setZero();
-            if (i >= cst && i < cst + kChunk) in[i].derivatives()(i - cst) = 1.0;
+            if (idx[i] >= 0 && i >= cst && i < cst + kChunk) in[i].derivatives()(i - cst) = 1.0;
           }
           for (auto& v : yd) v = Dual(0.0), v.derivatives().setZero();
           muscleOutputs(k, m, in[0], in[1], in[2], in + 3, in + 3 + ns, yd.data(), 1.0);
           for (size_t r = 0; r < specs_.size(); ++r) {
-            if (specs_[r].kind < OutSpec::Metabolic) continue;
+            if (!muscleRow(specs_[r])) continue;
             for (int d = 0; d < kChunk && cst + d < n; ++d)
-              ws.dense[r * nw + idx[cst + d]] += der(yd[r], d);
+              if (idx[cst + d] >= 0) ws.dense[r * nw + idx[cst + d]] += der(yd[r], d);
           }
         }
       }

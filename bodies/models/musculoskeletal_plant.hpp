@@ -4,7 +4,9 @@
 /// contacts + passive joint moments, composed into an engine `Plant`.
 ///
 /// States (names): q/<coordinate> (rad or m), v/<coordinate> (rad/s or m/s),
-/// a/<muscle> (activation, -), ft/<muscle> (normalised tendon force F^T / F^M_o, -).
+/// a/<muscle> (activation, -), ft/<muscle> (normalised tendon force F^T / F^M_o, -; elastic
+/// tendons only: muscles matched by `rigid_tendons` have a rigid tendon and no ft/ state, their
+/// tendon force is \f$F^T(a, l^{MT}(q), v^{MT}(q, v))\f$, see HillMuscle::calcRigid).
 /// Controls: e/<muscle> (excitation, -), optional tau/<coordinate> (reserve moment, in units of
 /// `reserve_optimal_force` N m or N per unit control).
 /// Dynamics: \f$\dot q = v\f$, \f$\dot v = M(q)^{-1}(\tau(q, v, \tilde F^T, u) - h(q, v))\f$,
@@ -65,6 +67,9 @@ struct MusculoskeletalPlantOptions {
   double acceleration_bound = 1000.0;  ///< |qdd| bound in the implicit form (rad/s^2 or m/s^2)
   double min_excitation = 0.0;         ///< excitation lower bound (-)
   std::string metabolic_model = "";    ///< override of the model's setting ("" = model's)
+  /// Muscles (names or globs) modelled with a rigid tendon (no ft/ state); the others keep the
+  /// elastic tendon and its tendon-force state.
+  std::vector<std::string> rigid_tendons;
 };
 
 class MusculoskeletalPlant final : public Plant {
@@ -84,6 +89,10 @@ class MusculoskeletalPlant final : public Plant {
   int numCoordinates() const;
   int numMuscles() const;
   int numContacts() const;
+  /// True if muscle m has a rigid tendon (no tendon-force state).
+  bool rigidTendon(int m) const;
+  /// Index of muscle m's state ft/<muscle> in the state vector, or -1 for a rigid tendon.
+  int tendonStateIndex(int m) const;
   double totalMass() const;
   /// Shared evaluation core (exposed for tests and `dynopt simulate`).
   struct Core;

@@ -152,6 +152,24 @@ class HillMuscle {
                          const T& norm_tendon_force_derivative, const T& mt_length,
                          const T& mt_velocity) const;
 
+  /// Rigid-tendon form (Zajac 1989; an option for muscles whose tendon is short next to the
+  /// fibre, \f$l^T_s / l^M_o \lesssim 1\f$): the tendon keeps its slack length, so
+  /// \f$l^M\cos\alpha = l^{MT} - l^T_s\f$, \f$v^M = v^{MT}\cos\alpha\f$, and the tendon force
+  /// is the fibre force along the tendon, \f$F^T = F^M\cos\alpha\f$ (`tendon_force`,
+  /// `norm_tendon_force`); no contraction state and no velocity inversion. Tendon velocity,
+  /// tendon power, `norm_tendon_force_derivative` and `equilibrium_residual` are zero. The
+  /// pennation angle (an acos) is computed only if `with_angle`.
+  /// \param activation a (dimensionless)
+  /// \param mt_length \f$l^{MT}\f$ (m), must exceed \f$l^T_s\f$ when \f$\alpha_o = 0\f$
+  /// \param mt_velocity \f$v^{MT}\f$ (m/s)
+  template <class T>
+  MuscleOutputs<T> calcRigid(const T& activation, const T& mt_length, const T& mt_velocity,
+                             bool with_angle = true) const;
+
+  /// \f$F^T\f$ (N) of the rigid-tendon form only; same as calcRigid(...).tendon_force.
+  template <class T>
+  T calcRigidTendonForce(const T& activation, const T& mt_length, const T& mt_velocity) const;
+
   /// Activation rate \f$\dot a\f$ (1/s), see ActivationDynamics.
   template <class T>
   T calcActivationRate(const T& excitation, const T& activation) const {
@@ -170,6 +188,10 @@ class HillMuscle {
   template <class T>
   void calcLengths(const T& norm_tendon_force, const T& mt_length, MuscleOutputs<T>& out,
                    bool with_angle = true) const;
+  /// Fibre length, pennation and force-length multipliers from the projected fibre length
+  /// \f$l^M\cos\alpha\f$ (m).
+  template <class T>
+  void calcFiberGeometry(const T& projected, MuscleOutputs<T>& out, bool with_angle) const;
   /// Explicit form after calcLengths: solves for the normalised fibre velocity (returned) and
   /// sets out.tendon_velocity and out.norm_tendon_force_derivative.
   template <class T>
@@ -194,7 +216,10 @@ class HillMuscle {
   extern template T HillMuscle::calcNormTendonForceDerivative<T>(const T&, const T&,        \
                                                                  const T&, const T&) const; \
   extern template T HillMuscle::calcImplicitResidual<T>(const T&, const T&, const T&,       \
-                                                        const T&, const T&) const;
+                                                        const T&, const T&) const;      \
+  extern template MuscleOutputs<T> HillMuscle::calcRigid<T>(const T&, const T&, const T&,   \
+                                                            bool) const;                  \
+  extern template T HillMuscle::calcRigidTendonForce<T>(const T&, const T&, const T&) const;
 DYNOPT_HILL_MUSCLE_EXTERN(double)
 DYNOPT_HILL_MUSCLE_EXTERN(Dual)
 DYNOPT_HILL_MUSCLE_EXTERN(Dual2)

@@ -30,13 +30,19 @@ double solveNormFiberVelocity(double A, double P, double beta, double R);
 template <class T>
 void HillMuscle::calcLengths(const T& ft, const T& lmt, MuscleOutputs<T>& o,
                              bool with_angle) const {
-  using std::acos;
-  using std::sqrt;
   o.norm_tendon_force = ft;
   o.tendon_force = parameters_.max_isometric_force * ft;
   o.norm_tendon_length = tendon_.normLength(ft);
   o.tendon_length = parameters_.tendon_slack_length * o.norm_tendon_length;
-  const T projected = lmt - o.tendon_length;  // l^M cos(alpha)
+  calcFiberGeometry(T(lmt - o.tendon_length), o, with_angle);
+}
+
+template <class T>
+void HillMuscle::calcFiberGeometry(const T& projected, MuscleOutputs<T>& o,
+                                   bool with_angle) const {
+  using std::acos;
+  using std::sqrt;
+  // projected = l^M cos(alpha)
   if (height_ > 0.0) {
     o.fiber_length = sqrt(height_ * height_ + projected * projected);
     o.cos_pennation = projected / o.fiber_length;
@@ -130,6 +136,34 @@ template <class T>
 T HillMuscle::calcImplicitResidual(const T& a, const T& ft, const T& dft, const T& lmt,
                                    const T& vmt) const {
   return calcImplicit(a, ft, dft, lmt, vmt).equilibrium_residual;
+}
+
+template <class T>
+MuscleOutputs<T> HillMuscle::calcRigid(const T& a, const T& lmt, const T& vmt,
+                                       bool with_angle) const {
+  MuscleOutputs<T> o;
+  const double lts = parameters_.tendon_slack_length;
+  o.norm_tendon_length = T(1.0);
+  o.tendon_length = T(lts);
+  o.tendon_velocity = T(0.0);
+  o.norm_tendon_force_derivative = T(0.0);
+  calcFiberGeometry(T(lmt - lts), o, with_angle);
+  // l^M v^M = (l^MT - l^T_s) v^MT, i.e. v^M = cos(alpha) v^MT
+  const T v = vmt * o.cos_pennation * (1.0 / vmax_);
+  o.norm_tendon_force = T(0.0);  // set below, once the fibre force is known
+  o.tendon_force = T(0.0);
+  calcForces(a, v, vmt, o);
+  o.tendon_force = o.fiber_force_along_tendon;
+  o.norm_tendon_force = o.tendon_force * (1.0 / parameters_.max_isometric_force);
+  o.equilibrium_residual = T(0.0);
+  o.tendon_power = T(0.0);
+  o.musculotendon_power = -o.tendon_force * vmt;
+  return o;
+}
+
+template <class T>
+T HillMuscle::calcRigidTendonForce(const T& a, const T& lmt, const T& vmt) const {
+  return calcRigid(a, lmt, vmt, false).tendon_force;
 }
 
 }  // namespace dynopt::bodies

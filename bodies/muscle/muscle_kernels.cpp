@@ -197,7 +197,9 @@ double solveNormFiberVelocity(double A, double P, double beta, double R) {
   template T HillMuscle::calcNormTendonForceDerivative<T>(const T&, const T&, const T&,      \
                                                           const T&) const;                   \
   template T HillMuscle::calcImplicitResidual<T>(const T&, const T&, const T&, const T&,     \
-                                                 const T&) const;
+                                                 const T&) const;                            \
+  template MuscleOutputs<T> HillMuscle::calcRigid<T>(const T&, const T&, const T&, bool) const; \
+  template T HillMuscle::calcRigidTendonForce<T>(const T&, const T&, const T&) const;
 DYNOPT_MUSCLE_INSTANTIATE(double)
 DYNOPT_MUSCLE_INSTANTIATE(Dual)
 DYNOPT_MUSCLE_INSTANTIATE(Dual2)

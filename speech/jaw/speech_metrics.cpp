@@ -160,6 +160,7 @@ ordered_json computeSpeechMetrics(const fs::path& dir) {
   if (pl["metabolic_model"]) po.metabolic_model = pl["metabolic_model"].as<std::string>();
   if (pl["implicit_multibody"]) po.implicit_multibody = pl["implicit_multibody"].as<bool>();
   if (pl["acceleration_bound"]) po.acceleration_bound = pl["acceleration_bound"].as<double>();
+  if (pl["rigid_tendons"]) po.rigid_tendons = pl["rigid_tendons"].as<std::vector<std::string>>();
   fs::path model_file = pl["model"].as<std::string>();
   if (model_file.is_relative()) model_file = dir / model_file;
   const tasks::MusculoskeletalSetup setup = tasks::loadMusculoskeletalSetup(model_file.string(), po);

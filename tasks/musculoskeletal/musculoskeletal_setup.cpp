@@ -59,14 +59,16 @@ Eigen::VectorXd restingState(const MusculoskeletalSetup& setup, const Eigen::Vec
   if (q.size() != nq || activation.size() != nm)
     throw InternalError("restingState: expected " + std::to_string(nq) + " coordinates and " +
                         std::to_string(nm) + " activations");
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(2 * nq + 2 * nm);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(setup.plant->numStates());
   x.head(nq) = q;
   x.segment(2 * nq, nm) = activation;
   const Eigen::VectorXd L = musculotendonLengths(setup, q);
   for (int m = 0; m < nm; ++m) {
+    const int i = setup.plant->tendonStateIndex(m);
+    if (i < 0) continue;  // rigid tendon: no state
     const bodies::HillMuscle muscle(setup.model.muscles[m].parameters);
     try {
-      x[2 * nq + nm + m] = muscle.calcIsometricEquilibriumNormTendonForce(activation[m], L[m]);
+      x[i] = muscle.calcIsometricEquilibriumNormTendonForce(activation[m], L[m]);
     } catch (const InputError& e) {
       throw InputError("muscle '" + setup.model.muscles[m].name + "': " + e.what());
     }

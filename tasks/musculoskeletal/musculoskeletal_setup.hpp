@@ -40,7 +40,7 @@ MusculoskeletalSetup loadMusculoskeletalSetup(const std::string& model_file,
 Eigen::VectorXd musculotendonLengths(const MusculoskeletalSetup& setup, const Eigen::VectorXd& q);
 
 /// The state vector x = [q, v, a, ft] at coordinates q (rad or m), velocities 0, activations
-/// `activation` (one per muscle, -) and each muscle's normalised tendon force at its isometric
+/// `activation` (one per muscle, -) and each elastic tendon's normalised force at its isometric
 /// equilibrium (HillMuscle::calcIsometricEquilibriumNormTendonForce at the surrogate path
 /// length). \throws InputError when a path is too short for an equilibrium
 Eigen::VectorXd restingState(const MusculoskeletalSetup& setup, const Eigen::VectorXd& q,

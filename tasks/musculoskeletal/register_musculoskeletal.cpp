@@ -19,6 +19,9 @@ void MusculoskeletalPlantConfig::validate(const ConfigChecker& c) const {
   for (size_t k = 0; k < reserve_coordinates.size(); ++k)
     if (reserve_coordinates[k].empty())
       c.fail("reserve_coordinates[" + std::to_string(k) + "]", "must not be empty");
+  for (size_t k = 0; k < rigid_tendons.size(); ++k)
+    if (rigid_tendons[k].empty())
+      c.fail("rigid_tendons[" + std::to_string(k) + "]", "must not be empty");
   if (c.given("acceleration_bound") && !implicit_multibody)
     c.fail("acceleration_bound", "is only used with implicit_multibody: true");
 }
@@ -32,6 +35,7 @@ bodies::MusculoskeletalPlantOptions MusculoskeletalPlantConfig::options() const 
   o.metabolic_model = metabolic_model;
   o.implicit_multibody = implicit_multibody;
   o.acceleration_bound = acceleration_bound;
+  o.rigid_tendons = rigid_tendons;
   return o;
 }
 
@@ -44,7 +48,16 @@ PlantPtr buildMusculoskeletalPlant(const MusculoskeletalPlantConfig& c, const Pl
     ctx.fail("model", "model file '" + file.string() + "' does not exist");
   if (!fs::is_regular_file(file, ec))
     ctx.fail("model", "'" + file.string() + "' is not a model file");
-  MusculoskeletalSetup s = loadMusculoskeletalSetup(file.string(), c.options());
+  MusculoskeletalSetup s;
+  try {
+    s = loadMusculoskeletalSetup(file.string(), c.options());
+  } catch (const InputError& e) {
+    // the plant's "rigid_tendons[k]: ..." errors belong to that key of the task file
+    const std::string what = e.what();
+    const auto close = what.find("]: ");
+    if (what.rfind("rigid_tendons[", 0) != 0 || close == std::string::npos) throw;
+    ctx.fail(what.substr(0, close + 1), what.substr(close + 3));
+  }
   // every reserve glob must name at least one coordinate
   const auto names = s.skeleton.coordinateNames();
   for (size_t k = 0; k < c.reserve_coordinates.size(); ++k) {

@@ -11,6 +11,7 @@
 ///   min_excitation: 0.01
 ///   metabolic_model: ""                        # bhargava2004 | umberger2003 | "" (model's)
 ///   implicit_multibody: false                  # true: qdd/ controls + ID residual constraint
+///   rigid_tendons: []                          # muscles (globs) with a rigid tendon
 /// ```
 /// building a `bodies::MusculoskeletalPlant` over the model's fitted path surrogates
 /// (see musculoskeletal_plant.hpp for its states, controls and outputs).
@@ -37,6 +38,7 @@ struct MusculoskeletalPlantConfig {
   std::string metabolic_model;
   bool implicit_multibody = false;
   double acceleration_bound = 1000.0;
+  std::vector<std::string> rigid_tendons;
 
   template <class V>
   void visit(V& v) {
@@ -62,6 +64,10 @@ struct MusculoskeletalPlantConfig {
     v("acceleration_bound", acceleration_bound, "rad/s^2 or m/s^2",
       "bound of the acceleration controls: |qdd/*| <= bound (implicit_multibody only)",
       {.min = 0.0, .min_exclusive = true});
+    v("rigid_tendons", rigid_tendons, "-",
+      "muscle names or globs modelled with a rigid tendon (tendon at its slack length, fibre "
+      "velocity from the musculotendon velocity, no ft/<muscle> state; for tendons short next to "
+      "the fibres); the other muscles keep the elastic tendon");
   }
   void validate(const ConfigChecker& c) const;
   bool operator==(const MusculoskeletalPlantConfig&) const = default;

@@ -125,12 +125,14 @@ Eigen::VectorXd initialStateFromTable(const MusculoskeletalSetup& setup, const T
   if (matched == 0)
     throw InputError(file + ": no column names a state of the model (expected names such as " +
                      names.front() + ", " + names[nq] + ")");
+  // tendon-force states (elastic tendons) not in the table: isometric equilibrium
+  const int nx = static_cast<int>(names.size());
   bool all_ft = true;
-  for (int m = 0; m < nm; ++m) all_ft = all_ft && given[2 * nq + nm + m];
+  for (int i = 2 * nq + nm; i < nx; ++i) all_ft = all_ft && given[i];
   if (!all_ft) {
     const Eigen::VectorXd rest = restingState(setup, x.head(nq), x.segment(2 * nq, nm));
-    for (int m = 0; m < nm; ++m)
-      if (!given[2 * nq + nm + m]) x[2 * nq + nm + m] = rest[2 * nq + nm + m];
+    for (int i = 2 * nq + nm; i < nx; ++i)
+      if (!given[i]) x[i] = rest[i];
   }
   return x;
 }

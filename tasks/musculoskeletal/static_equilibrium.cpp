@@ -31,11 +31,11 @@ class StaticNlp final : public Nlp {
             Eigen::VectorXd q_ref, Eigen::MatrixXd M0)
       : s_(s), p_(*s.plant), f_(p_.dynamics()), ws_(f_->createWorkspace()),
         nq_(p_.numCoordinates()), nm_(p_.numMuscles()), nr_(p_.numControls() - nm_),
-        nx_(p_.numStates()), a_(activation), wq_(pose_weight), qref_(std::move(q_ref)),
+        nx_(p_.numStates()), ne_(nx_ - 2 * nq_ - nm_), a_(activation), wq_(pose_weight), qref_(std::move(q_ref)),
         M0_(std::move(M0)) {
     const auto pl = p_.pointLayout();
     for (int j = 0; j < nq_; ++j) col_.push_back(pl.x(j));
-    for (int m = 0; m < nm_; ++m) col_.push_back(pl.x(2 * nq_ + nm_ + m));
+    for (int m = 0; m < ne_; ++m) col_.push_back(pl.x(2 * nq_ + nm_ + m));
     for (int k = 0; k < nr_; ++k) col_.push_back(pl.u(nm_ + k));
     std::vector<int> zof(pl.size(), -1);
     for (size_t i = 0; i < col_.size(); ++i) zof[col_[i]] = static_cast<int>(i);
@@ -59,11 +59,11 @@ class StaticNlp final : public Nlp {
     const Eigen::VectorXd x0 = restingState(s, qref_, act);
     start_.assign(numVariables(), 0.0);
     for (int j = 0; j < nq_; ++j) start_[j] = qref_[j];
-    for (int m = 0; m < nm_; ++m) start_[nq_ + m] = x0[2 * nq_ + nm_ + m];
+    for (int m = 0; m < ne_; ++m) start_[nq_ + m] = x0[2 * nq_ + nm_ + m];
   }
 
-  int numVariables() const override { return nq_ + nm_ + nr_; }
-  int numConstraints() const override { return nq_ + nm_; }
+  int numVariables() const override { return nq_ + ne_ + nr_; }
+  int numConstraints() const override { return nq_ + ne_; }
   void bounds(double* zl, double* zu, double* gl, double* gu) const override {
     for (int j = 0; j < nq_; ++j) {
       zl[j] = p_.states()[j].bounds.lower;
@@ -71,26 +71,26 @@ class StaticNlp final : public Nlp {
     }
     // tendon forces: free below (a slack tendon's isometric equilibrium lies slightly below 0 on
     // the De Groote curve, outside the plant's bound 0); the equality rows determine them
-    for (int m = 0; m < nm_; ++m) {
+    for (int m = 0; m < ne_; ++m) {
       zl[nq_ + m] = -1.0;
       zu[nq_ + m] = p_.states()[2 * nq_ + nm_ + m].bounds.upper;
     }
     for (int k = 0; k < nr_; ++k) {
-      zl[nq_ + nm_ + k] = p_.controls()[nm_ + k].bounds.lower;
-      zu[nq_ + nm_ + k] = p_.controls()[nm_ + k].bounds.upper;
+      zl[nq_ + ne_ + k] = p_.controls()[nm_ + k].bounds.lower;
+      zu[nq_ + ne_ + k] = p_.controls()[nm_ + k].bounds.upper;
     }
     for (int i = 0; i < numConstraints(); ++i) gl[i] = gu[i] = 0.0;
   }
   void startPoint(double* z) const override { std::copy(start_.begin(), start_.end(), z); }
   double objective(const double* z) override {
     double f = 0.0;
-    for (int k = 0; k < nr_; ++k) f += z[nq_ + nm_ + k] * z[nq_ + nm_ + k];
+    for (int k = 0; k < nr_; ++k) f += z[nq_ + ne_ + k] * z[nq_ + ne_ + k];
     for (int j = 0; j < nq_; ++j) f += wq_ * (z[j] - qref_[j]) * (z[j] - qref_[j]);
     return f;
   }
   void gradient(const double* z, double* g) override {
     std::fill(g, g + numVariables(), 0.0);
-    for (int k = 0; k < nr_; ++k) g[nq_ + nm_ + k] = 2.0 * z[nq_ + nm_ + k];
+    for (int k = 0; k < nr_; ++k) g[nq_ + ne_ + k] = 2.0 * z[nq_ + ne_ + k];
     for (int j = 0; j < nq_; ++j) g[j] = 2.0 * wq_ * (z[j] - qref_[j]);
   }
   void constraints(const double* z, double* g) override {
@@ -98,7 +98,7 @@ class StaticNlp final : public Nlp {
     f_->eval(ws_.get(), w_.data(), y_.data());
     const Eigen::Map<const Eigen::VectorXd> qdd(y_.data() + nq_, nq_);
     Eigen::Map<Eigen::VectorXd>(g, nq_) = M0_ * qdd;
-    for (int m = 0; m < nm_; ++m) g[nq_ + m] = y_[2 * nq_ + nm_ + m];
+    for (int m = 0; m < ne_; ++m) g[nq_ + m] = y_[2 * nq_ + nm_ + m];
   }
   const SparsityPattern& jacobianStructure() const override { return jac_; }
   void jacobianValues(const double* z, double* values) override {
@@ -108,7 +108,7 @@ class StaticNlp final : public Nlp {
     std::vector<int> zof(p_.pointLayout().size(), -1);
     for (size_t i = 0; i < col_.size(); ++i) zof[col_[i]] = static_cast<int>(i);
     Eigen::MatrixXd Jqdd = Eigen::MatrixXd::Zero(nq_, n);
-    Eigen::MatrixXd Jft = Eigen::MatrixXd::Zero(nm_, n);
+    Eigen::MatrixXd Jft = Eigen::MatrixXd::Zero(ne_, n);
     const auto& sp = f_->jacobianSparsity();
     for (size_t e = 0; e < sp.size(); ++e) {
       const auto [r, c] = sp[e];
@@ -125,8 +125,8 @@ class StaticNlp final : public Nlp {
   }
   std::string variableName(int j) const override {
     if (j < nq_) return p_.states()[j].name;
-    if (j < nq_ + nm_) return p_.states()[2 * nq_ + nm_ + (j - nq_)].name;
-    return p_.controls()[nm_ + (j - nq_ - nm_)].name;
+    if (j < nq_ + ne_) return p_.states()[2 * nq_ + nm_ + (j - nq_)].name;
+    return p_.controls()[nm_ + (j - nq_ - ne_)].name;
   }
   std::string constraintName(int i) const override {
     return i < nq_ ? "balance/" + p_.states()[i].name.substr(2)
@@ -145,7 +145,7 @@ class StaticNlp final : public Nlp {
   const bodies::MusculoskeletalPlant& p_;
   PointFunctionPtr f_;
   std::unique_ptr<FunctionWorkspace> ws_;
-  int nq_, nm_, nr_, nx_;
+  int nq_, nm_, nr_, nx_, ne_;  // ne_: tendon-force states (elastic tendons)
   double a_, wq_;
   Eigen::VectorXd qref_;
   Eigen::MatrixXd M0_;
@@ -255,8 +255,8 @@ StaticEquilibriumResult solveStaticEquilibrium(const MusculoskeletalSetup& s,
   const Eigen::Map<const Eigen::VectorXd> qdd(y.data() + nq, nq);
   out.max_acceleration = qdd.cwiseAbs().maxCoeff();
   out.max_generalised_residual = (M0 * qdd).cwiseAbs().maxCoeff();
-  for (int m = 0; m < nm; ++m)
-    out.max_tendon_rate = std::max(out.max_tendon_rate, std::abs(y[2 * nq + nm + m]));
+  for (int i = 2 * nq + nm; i < pl.nx; ++i)  // tendon-force states (elastic tendons)
+    out.max_tendon_rate = std::max(out.max_tendon_rate, std::abs(y[i]));
   return out;
 }
 

@@ -304,6 +304,19 @@ struct ExplicitKernel {
   }
 };
 
+/// Rigid-tendon outputs as functions of x = (a, l^MT, v^MT).
+struct RigidKernel {
+  const HillMuscle* m;
+  template <class T>
+  VectorX<T> operator()(const VectorX<T>& x) const {
+    const MuscleOutputs<T> o = m->calcRigid(x(0), x(1), x(2));
+    VectorX<T> y(7);
+    y << o.tendon_force, m->calcRigidTendonForce(x(0), x(1), x(2)), o.fiber_length,
+        o.fiber_velocity, o.active_fiber_force, o.pennation_angle, o.musculotendon_power;
+    return y;
+  }
+};
+
 /// Implicit residual and fibre velocity as functions of x = (a, Ft, dFt/dt, l^MT, v^MT).
 struct ImplicitKernel {
   const HillMuscle* m;
@@ -334,6 +347,51 @@ TEST(HillMuscleDerivatives, ExplicitDynamicsDualAndDual2MatchFiniteDifferences) 
         expectCheck(name, r);
       }
     }
+  }
+}
+
+TEST(HillMuscleDerivatives, RigidTendonDualAndDual2MatchFiniteDifferences) {
+  for (const auto& params : {vastiParameters(), soleusParameters(), HillMuscleParameters{}}) {
+    const HillMuscle m(params);
+    const RigidKernel k{&m};
+    for (double a : {0.0, 0.05, 0.8}) {
+      for (double vmt : {-0.4, 0.0, 0.25}) {
+        VectorXd x(3);
+        x << a, mtLengthFor(m, 0.0, 1.1), vmt;
+        VectorXd h(3);
+        h << 1e-4, 1e-5, 1e-4;
+        char name[96];
+        std::snprintf(name, sizeof name, "rigid F0=%g a=%g vmt=%g", params.max_isometric_force,
+                      a, vmt);
+        expectCheck(name, checkDerivatives(k, x, h));
+      }
+    }
+  }
+}
+
+TEST(HillMuscle, RigidTendonGeometryAndEquilibrium) {
+  for (const auto& params : {vastiParameters(), soleusParameters()}) {
+    const HillMuscle m(params);
+    const double lts = params.tendon_slack_length, F0 = params.max_isometric_force;
+    const double lmt = lts + 0.9 * params.optimal_fiber_length, vmt = -0.3, a = 0.6;
+    const MuscleOutputs<double> o = m.calcRigid(a, lmt, vmt);
+    const double h = m.fiberHeight();
+    EXPECT_NEAR(o.fiber_length * o.fiber_length, h * h + (lmt - lts) * (lmt - lts), 1e-15);
+    EXPECT_NEAR(o.fiber_velocity, vmt * o.cos_pennation, 1e-15);
+    EXPECT_DOUBLE_EQ(o.tendon_length, lts);
+    EXPECT_NEAR(o.tendon_force, o.fiber_force * o.cos_pennation, 1e-9 * F0);
+    EXPECT_NEAR(o.norm_tendon_force * F0, o.tendon_force, 1e-9 * F0);
+    EXPECT_DOUBLE_EQ(o.musculotendon_power, -o.tendon_force * vmt);
+    EXPECT_GT(o.musculotendon_power, 0.0);  // shortening under tension delivers work
+    // identity with the elastic form: an elastic tendon carrying the rigid tendon force, at the
+    // musculotendon length that gives the same fibre geometry and not stretching (dF~T/dt = 0),
+    // is in equilibrium (implicit residual 0) with the same fibre state
+    const double lmt_e = lmt + lts * (m.tendonCurve().normLength(o.norm_tendon_force) - 1.0);
+    const MuscleOutputs<double> e = m.calcImplicit(a, o.norm_tendon_force, 0.0, lmt_e, vmt);
+    EXPECT_NEAR(e.equilibrium_residual, 0.0, 1e-12);
+    EXPECT_NEAR(e.fiber_length, o.fiber_length, 1e-14);
+    EXPECT_NEAR(e.fiber_velocity, o.fiber_velocity, 1e-14);
+    EXPECT_NEAR(e.active_fiber_power, o.active_fiber_power, 1e-9 * F0);
   }
 }
 

@@ -93,7 +93,7 @@ std::vector<MusclePathPtr> smallPaths() {
                                      std::vector<double>{0.03, -0.02}, -0.01)};
 }
 
-std::vector<double> randomState(const Plant& p, unsigned seed) {
+std::vector<double> randomState(const MusculoskeletalPlant& p, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> U(-0.3, 0.3);
   const auto pl = p.pointLayout();
@@ -104,7 +104,7 @@ std::vector<double> randomState(const Plant& p, unsigned seed) {
   for (int i = 3; i < 6; ++i) w[pl.x(i)] = 2 * U(rng);
   for (int m = 0; m < 2; ++m) {
     w[pl.x(6 + m)] = 0.3 + U(rng);  // activation
-    w[pl.x(8 + m)] = 0.4 + U(rng);  // tendon force
+    if (p.tendonStateIndex(m) >= 0) w[pl.x(p.tendonStateIndex(m))] = 0.4 + U(rng);  // F~T
     w[pl.u(m)] = 0.5 + U(rng);
   }
   return w;
@@ -182,6 +182,94 @@ TEST(MusculoskeletalPlant, ImplicitFormDerivativesAndConsistency) {
     EXPECT_TRUE(c1.ok(1e-6)) << c1.max_error << " at " << c1.worst << " missing " << c1.missing;
     const auto c2 = checkPointFunction(*imp.dynamics(), wi, 1e-6, 1e-6);
     EXPECT_TRUE(c2.ok(1e-6)) << c2.max_error << " at " << c2.worst << " missing " << c2.missing;
+  }
+}
+
+TEST(MusculoskeletalPlant, RigidTendonsLayoutAndErrors) {
+  MusculoskeletalPlantOptions o;
+  o.rigid_tendons = {"bi*"};
+  MusculoskeletalPlant p(smallModel(), smallPaths(), o);
+  EXPECT_EQ(p.numStates(), 2 * 3 + 2 + 1);  // one ft/ state left
+  EXPECT_FALSE(p.rigidTendon(0));
+  EXPECT_TRUE(p.rigidTendon(1));
+  EXPECT_EQ(p.tendonStateIndex(0), 8);
+  EXPECT_EQ(p.tendonStateIndex(1), -1);
+  EXPECT_EQ(p.states()[8].name, "ft/hip_flexor");
+  o.rigid_tendons = {"*", "quadriceps"};
+  try {
+    MusculoskeletalPlant bad(smallModel(), smallPaths(), o);
+    FAIL() << "a glob that matches no muscle must throw";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("rigid_tendons[1]: no muscle matches 'quadriceps'"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(MusculoskeletalPlant, RigidTendonDerivativesMatchFiniteDifferences) {
+  for (const std::vector<std::string>& rigid :
+       {std::vector<std::string>{"biarticular"}, std::vector<std::string>{"*"}}) {
+    for (bool implicit : {false, true}) {
+      MusculoskeletalPlantOptions o;
+      o.reserve_coordinates = {"*"};
+      o.reserve_optimal_force = 20.0;
+      o.rigid_tendons = rigid;
+      o.implicit_multibody = implicit;
+      MusculoskeletalPlant p(smallModel(), smallPaths(), o);
+      const auto out = p.outputs({"metabolic_rate", "metabolic/mechanical_work",
+                                  "muscle_force/biarticular", "muscle_force/hip_flexor",
+                                  "metabolic_rate/biarticular", "com/y"});
+      for (unsigned seed : {11u, 12u, 13u}) {
+        auto w = randomState(p, seed);
+        if (implicit)
+          for (int i = 0; i < 3; ++i) w[p.pointLayout().u(2 + 3 + i)] = 3.0 * (i - 1);
+        // step 1e-5: a rigid tendon's force follows v (force-velocity curve), accelerations
+        // reach ~1e3 here and a 1e-6 step would leave ~1e-6 of round-off in the differences
+        const auto r = checkPointFunction(*p.dynamics(), w, 1e-5, 1e-6);
+        EXPECT_TRUE(r.ok(1e-6)) << rigid.size() << implicit << ": " << r.max_error << " at "
+                                << r.worst << " missing " << r.missing;
+        const auto ro = checkPointFunction(*out, w, 1e-6, 1e-6);
+        EXPECT_TRUE(ro.ok(1e-6)) << ro.max_error << " at " << ro.worst << " missing "
+                                 << ro.missing;
+        for (const auto& pc : p.pathConstraints()) {
+          const auto rc = checkPointFunction(*pc.fn, w, 1e-6, 1e-6);
+          EXPECT_TRUE(rc.ok(1e-6)) << rc.max_error << " at " << rc.worst;
+        }
+      }
+    }
+  }
+}
+
+TEST(MusculoskeletalPlant, RigidTendonForceIsTheStiffTendonLimit) {
+  // the rigid plant's muscle force equals the elastic plant's F0 F~T when F~T is the
+  // isometric equilibrium of a nearly inextensible tendon at v = 0
+  ModelDescription stiff = smallModel();
+  for (auto& m : stiff.muscles) m.parameters.tendon_strain_at_max_force = 1e-5;
+  MusculoskeletalPlantOptions o;
+  o.rigid_tendons = {"*"};
+  MusculoskeletalPlant rig(smallModel(), smallPaths(), o);
+  const auto f = rig.outputs({"muscle_force/hip_flexor", "muscle_force/biarticular"});
+  auto ws = f->createWorkspace();
+  const auto pl = rig.pointLayout();
+  std::vector<double> w(pl.size(), 0.0);
+  w[pl.x(0)] = 0.95;
+  w[pl.x(1)] = 0.3;   // hip (rad)
+  w[pl.x(2)] = -0.4;  // knee (rad)
+  for (double a : {0.05, 0.5, 1.0}) {
+    w[pl.x(6)] = w[pl.x(7)] = a;
+    double F[2];
+    f->eval(ws.get(), w.data(), F);
+    const auto paths = smallPaths();
+    for (int m = 0; m < 2; ++m) {
+      const auto& sp = paths[m]->spannedCoordinates();
+      double qs[3], L, g[3];
+      for (size_t j = 0; j < sp.size(); ++j) qs[j] = w[pl.x(sp[j])];
+      paths[m]->lengthAndGradient(qs, L, g);
+      const HillMuscle muscle(stiff.muscles[m].parameters);
+      const double ft = muscle.calcIsometricEquilibriumNormTendonForce(a, L);
+      EXPECT_NEAR(F[m], 1500.0 * ft, 1e-3 * 1500.0) << "muscle " << m << " a " << a;
+      EXPECT_GT(F[m], 1.0);
+    }
   }
 }
 

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "engine/config/config_loader.hpp"
+#include "engine/core/names.hpp"
 #include "engine/config/registry.hpp"
 #include "engine/config/task_config.hpp"
 #include "engine/function/derivative_check.hpp"
@@ -276,6 +277,12 @@ TEST_F(MusculoskeletalTask, BadInputFailsAtTheKey) {
                    "mean 'hip_flexion_r'?)"),
             std::string::npos)
       << e;
+  e = error(taskText(kPlanar.string(), "  rigid_tendons: [\"soleus_*\", \"vasti_rr\"]\n"));
+  EXPECT_EQ(e.rfind(file + ":5:", 0), 0u) << e;
+  EXPECT_NE(e.find("plant.rigid_tendons[1]: no muscle matches 'vasti_rr' (did you mean "
+                   "'vasti_r'?)"),
+            std::string::npos)
+      << e;
   e = error(taskText(kPlanar.string(), "  reserve_bound: 0\n"));
   EXPECT_NE(e.find("plant.reserve_bound"), std::string::npos) << e;
   e = error(taskText(kPlanar.string(), "  acceleration_bound: 10\n"));
@@ -286,6 +293,21 @@ TEST_F(MusculoskeletalTask, BadInputFailsAtTheKey) {
   std::ofstream(d.path / "bad_model.yaml") << "name: x\nbodies:\n  - name: pelvis\n    mas: 1\n";
   e = error(taskText("bad_model.yaml"));
   EXPECT_EQ(e.rfind((d.path / "bad_model.yaml").string() + ":3:5: bodies[0]", 0), 0u) << e;
+}
+
+TEST_F(MusculoskeletalTask, RigidTendonsOption) {
+  REQUIRE_MODEL(kPlanar);
+  TempDir d;
+  const LoadedTask t =
+      task(taskText(kPlanar.string(), "  rigid_tendons: [\"*_l\", \"vasti_r\"]\n"), d.path / "task.yaml");
+  Study s(t, reg, [](const std::string&) {});
+  // 9 left muscles and vasti_r lose their ft/ state: 2 x 10 + 18 + 8
+  EXPECT_EQ(s.plant().numStates(), 2 * 10 + 18 + 8);
+  const auto names = s.plant().stateNames();
+  EXPECT_EQ(indexOf(names, "ft/vasti_r"), -1);
+  EXPECT_EQ(indexOf(names, "ft/soleus_l"), -1);
+  EXPECT_GE(indexOf(names, "ft/soleus_r"), 0);
+  EXPECT_NE(s.describe().find("10 rigid tendons"), std::string::npos) << s.describe();
 }
 
 TEST_F(MusculoskeletalTask, ImplicitMultibodyOption) {
@@ -388,6 +410,34 @@ TEST(MusculoskeletalModels, FullBodyStandsInStaticEquilibrium) {
   // both feet carry load
   EXPECT_GT(y[3], 0.2 * weight);
   EXPECT_GT(y[4], 0.2 * weight);
+}
+
+TEST(MusculoskeletalModels, PlanarStandsWithRigidTendons) {
+  REQUIRE_MODEL(kPlanar);
+  // the static problem without tendon-force unknowns: right leg rigid, left leg elastic
+  bodies::MusculoskeletalPlantOptions po;
+  po.reserve_coordinates = {"*"};
+  po.reserve_optimal_force = 100.0;
+  po.reserve_bound = 10.0;
+  po.min_excitation = 0.01;
+  po.rigid_tendons = {"*_r"};
+  const MusculoskeletalSetup s = loadMusculoskeletalSetup(kPlanar.string(), po);
+  ASSERT_EQ(s.plant->numStates(), 2 * 10 + 18 + 9);
+  const StaticEquilibriumResult r = solveStaticEquilibrium(s, StaticEquilibriumOptions{});
+  ASSERT_TRUE(r.converged) << r.status;
+  EXPECT_EQ(r.x.size(), 2 * 10 + 18 + 9);
+  EXPECT_LT(r.max_generalised_residual, 1e-6);
+  EXPECT_LT(r.max_tendon_rate, 1e-6);
+  const auto f = s.plant->outputs({"grf/total/y"});
+  const auto pl = s.plant->pointLayout();
+  std::vector<double> w(pl.size(), 0.0);
+  for (int i = 0; i < pl.nx; ++i) w[pl.x(i)] = r.x[i];
+  for (int j = 0; j < pl.nu; ++j) w[pl.u(j)] = r.u[j];
+  double fy = 0.0;
+  auto ws = f->createWorkspace();
+  f->eval(ws.get(), w.data(), &fy);
+  const double weight = s.plant->totalMass() * 9.80665;
+  EXPECT_NEAR(fy, weight, 0.01 * weight);
 }
 
 // ---------------------------------------------------------------------------------------------
