@@ -7,7 +7,10 @@ cd "$(dirname "$0")/.."
 
 PACKAGES=(build-essential cmake pkg-config libeigen3-dev libbullet-dev libbullet-extras-dev
           coinor-libipopt-dev libsundials-dev libyaml-cpp-dev libgtest-dev libgmock-dev
-          nlohmann-json3-dev libtinyxml2-dev)
+          nlohmann-json3-dev libtinyxml2-dev
+          # optimised BLAS for MUMPS (Ipopt's linear solver; single-threaded, so the sweep's
+          # parallel points do not oversubscribe the cores): 5-15 % less time per Ipopt iteration
+          libopenblas0-serial)
 
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -5,7 +5,8 @@
 # 17 muscles): closed at t = 0 (lower incisor within c0 = 1.5 mm of occlusion), opened by at
 # least A at t = T/2, every state periodic (coordinates, speeds, activations, tendon forces),
 # minimising the muscles' metabolic energy per cycle, J = integral of plant output
-# `metabolic_rate` (W) over the cycle (J per cycle ~ J per syllable).
+# `metabolic_rate` (W) over the cycle (J per cycle ~ J per syllable). (Tendon forces are
+# states, and periodic, only with elastic tendons; see plant.rigid_tendons below.)
 #
 #   f: problem.time.final = 1/f              (default 0.2 s: f = 5 Hz)
 #   A: problem.point_constraints[1].amplitude (default 0.010 m)
@@ -25,6 +26,12 @@ name: jaw_cycle
 plant:
   type: musculoskeletal
   model: ../models/jaw_hyoid.yaml
+  # Rigid tendons (tendon at its slack length, no tendon-force states): the doc's choice for the
+  # jaw (section 4: "rigid tendons are acceptable because l_ts/l_opt <= about 3"; ArtiSynth's
+  # Peck muscles have inextensible tendons). 25 states instead of 42; the energies are 1-7 %
+  # above the elastic-tendon model's (speech/README.md, "Tendons"). The elastic model:
+  # --set 'plant.rigid_tendons=[]'.
+  rigid_tendons: ["*"]
 problem:
   time: {initial: 0.0, final: 0.2}
   bounds:
@@ -33,7 +40,6 @@ problem:
     "v/jaw_opening": [-20.0, 20.0]
     "v/condyle_translation": [-0.3, 0.3]
     "v/hyoid_*": [-0.3, 0.3]
-    "ft/*": [0.0, 2.0]
   guess:
     # a converged 5 Hz, 10 mm cycle (interpolated in normalised time, so it fits any f): the
     # solution.sto dynopt wrote for this task, regenerated with
@@ -55,11 +61,14 @@ solver:
   type: ipopt
   hessian: limited_memory
   max_iterations: 3000
-  # L-BFGS creeps on this objective (the dual infeasibility stalls near 1e-3 while the
-  # objective has settled to 1e-5): stop when the objective changes by < 1e-5 (relative) over
-  # 10 iterations with the constraints met to 1e-6 ("converged_acceptable").
+  # L-BFGS creeps on this objective: in the tail the dual infeasibility wanders between 1e-3
+  # and 1 from one iteration to the next while the objective changes by < 1e-5 J per iteration.
+  # Stop when the objective changes by < 1e-5 J in each of 10 iterations with the constraints
+  # met to 1e-6 and complementarity to 1e-4 ("converged_acceptable"); the scaled overall error
+  # need only be <= 1 (with 1e-2 the sweep took 120 s instead of 64 s and its energies differ
+  # by a median 0.4 %, the non-convexity spread: speech/README.md, "Convergence").
   tolerance: 1.0e-4
-  acceptable_tolerance: 1.0e-2
+  acceptable_tolerance: 1.0
   # L-BFGS history 3 with the low-rank update inside the factorised KKT matrix ("extended"):
   # ~8 ms per iteration against ~19 ms for history 6 with Sherman-Morrison (MUMPS factorisation
   # dominates), at about the same iteration counts (speech/README.md, "Solver settings").

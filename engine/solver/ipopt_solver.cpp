@@ -4,8 +4,11 @@
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
+#include <malloc.h>
+
 #include <cmath>
 #include <cstdio>
+#include <mutex>
 #include <iostream>
 #include <sstream>
 
@@ -166,11 +169,27 @@ void setOption(Ipopt::OptionsList& o, const std::string& key, const std::string&
   if (!ok) throw InputError("Ipopt rejected option " + key + " = " + value);
 }
 
+/// MUMPS allocates its factor workspace (several MB) before every numerical factorisation and
+/// frees it afterwards. With glibc's default (dynamic) thresholds the block is sometimes served
+/// by mmap or returned to the system by heap trimming, and every factorisation then faults in
+/// fresh zeroed pages: on the 25-state jaw cycle this was 0.36 s of system time in 1.45 s of
+/// KKT solves (200 iterations). A fixed mmap threshold of 32 MB (glibc's maximum) and a 512 MB
+/// trim threshold keep the block on the heap between factorisations (process-wide, set once;
+/// it only changes when memory is handed back to the system, not how much is used).
+void keepSolverWorkspaceOnTheHeap() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+    mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
+  });
+}
+
 }  // namespace
 
 NlpResult IpoptSolver::solve(Nlp& nlp) const {
   NlpResult res;
   Stopwatch wall;
+  keepSolverWorkspaceOnTheHeap();
   if (opt_.extra.count("linear_solver") && opt_.extra.at("linear_solver") != "mumps")
     throw InputError("solver.ipopt.linear_solver: only 'mumps' is available in Debian's Ipopt "
                      "3.11 (the HSL solvers return Invalid_Option or abort the process)");

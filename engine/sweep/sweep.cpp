@@ -402,8 +402,15 @@ int runChains(const SweepConfig& cfg, const std::vector<std::vector<SweepPoint>>
   std::map<pid_t, size_t> owner;
   Stopwatch clock;
   while (done < total && !g_interrupted) {
-    // launch ready chains
-    for (size_t c = 0; c < chains.size() && static_cast<int>(owner.size()) < jobs; ++c) {
+    // launch ready chains, those with the most points left first (longest-processing-time
+    // order: a long chain started last would finish alone on one core; ties keep file order)
+    std::vector<size_t> order(chains.size());
+    for (size_t c = 0; c < chains.size(); ++c) order[c] = c;
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+      return chains[a].size() - st[a].next > chains[b].size() - st[b].next;
+    });
+    for (size_t c : order) {
+      if (static_cast<int>(owner.size()) >= jobs) break;
       if (st[c].running || st[c].next >= chains[c].size()) continue;
       const SweepPoint& p = chains[c][st[c].next];
       if (pointFinished(p.dir) && needsPost(cfg, p)) {

@@ -15,10 +15,20 @@ namespace {
 
 const std::string kModel = std::string(DYNOPT_SOURCE_DIR) + "/configs/models/jaw_hyoid.yaml";
 
-/// One setup for the whole file (loading fits the path surrogates unless cached).
+/// The tendon model of the setups below: elastic (the model file's Hill muscles with their
+/// tendon-force states) or rigid (plant option rigid_tendons: ["*"], the jaw tasks' choice).
+bool g_rigid = false;
+
+/// One setup per tendon model for the whole file (loading fits the path surrogates unless
+/// cached).
 const tasks::MusculoskeletalSetup& setup() {
-  static const tasks::MusculoskeletalSetup s = tasks::loadMusculoskeletalSetup(kModel, {});
-  return s;
+  static const tasks::MusculoskeletalSetup elastic = tasks::loadMusculoskeletalSetup(kModel, {});
+  static const tasks::MusculoskeletalSetup rigid = [] {
+    bodies::MusculoskeletalPlantOptions o;
+    o.rigid_tendons = {"*"};
+    return tasks::loadMusculoskeletalSetup(kModel, o);
+  }();
+  return g_rigid ? rigid : elastic;
 }
 
 int muscleIndex(const std::string& name) {
@@ -40,7 +50,9 @@ std::vector<double> pointInput(const Eigen::VectorXd& x, const Eigen::VectorXd& 
 /// Dynamics output (xdot) at w.
 Eigen::VectorXd xdot(const std::vector<double>& w) {
   const auto& f = *setup().plant->dynamics();
-  static thread_local auto ws = f.createWorkspace();
+  static thread_local std::unique_ptr<FunctionWorkspace> ws_elastic, ws_rigid;
+  auto& ws = g_rigid ? ws_rigid : ws_elastic;  // each plant's own workspace
+  if (!ws) ws = f.createWorkspace();
   Eigen::VectorXd y(f.numOutputs());
   f.eval(ws.get(), w.data(), y.data());
   return y;
@@ -149,6 +161,37 @@ TEST(JawModel, DynamicsJacobianMatchesFiniteDifferences) {
   EXPECT_TRUE(r.ok(1e-4)) << r.max_error << " at " << r.worst;
 }
 
+TEST(JawModel, RigidTendonDerivativesMatchFiniteDifferences) {
+  g_rigid = true;
+  const auto& s = setup();
+  ASSERT_EQ(s.plant->numStates(), 2 * kQ + 17);
+  const auto& f = *s.plant->dynamics();
+  const auto g = s.plant->outputs({"metabolic_rate", "metabolic/shortening_heat",
+                                   "metabolic/mechanical_work", "muscle_force/masseter_deep",
+                                   "marker/lower_incisor/y"});
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  for (int trial = 0; trial < 4; ++trial) {
+    Eigen::VectorXd q(kQ);
+    q << 0.02 + 0.15 * U(rng), 0.004 * U(rng), 0.002 * (U(rng) - 0.5), 0.002 * (U(rng) - 0.5);
+    Eigen::VectorXd a(17), e(17);
+    for (int m = 0; m < 17; ++m) a[m] = 0.01 + 0.2 * U(rng), e[m] = U(rng);
+    Eigen::VectorXd x = tasks::restingState(s, q, a);
+    for (int i = 0; i < kQ; ++i) x[kQ + i] = (i < 1 ? 2.0 : 0.03) * (U(rng) - 0.5);
+    // step 1e-7 (times max(1, |w|)): the hyoid coordinates span millimetres and the 10 g
+    // hyoid's accelerations reach 1e3 m/s^2; a 1e-6 step leaves ~4e-6 truncation error
+    const DerivativeReport r = checkPointFunction(f, pointInput(x, e), 1e-7, 1e-6);
+    std::printf("[ jacobian ] rigid jaw trial %d: dynamics %.1e, outputs ", trial, r.max_error);
+    EXPECT_TRUE(r.ok(1e-6)) << "trial " << trial << ": max error " << r.max_error << " at "
+                            << r.worst << ", missing " << r.missing;
+    const DerivativeReport ro = checkPointFunction(*g, pointInput(x, e), 1e-7, 1e-6);
+    std::printf("%.1e (max relative error)\n", ro.max_error);
+    EXPECT_TRUE(ro.ok(1e-6)) << "trial " << trial << ": max error " << ro.max_error << " at "
+                             << ro.worst << ", missing " << ro.missing;
+  }
+  g_rigid = false;
+}
+
 namespace {
 
 /// Accelerations (rad/s^2, m/s^2) at rest (v = 0, tendons at isometric equilibrium) for
@@ -191,7 +234,13 @@ std::vector<int> closerIndices() {
 // Rest position: all muscles at activation 1e-4, solve for the pose where gravity, passive
 // muscle elasticity, the occlusal stop, the fossa wall and the hyoid suspension balance. The
 // closers' passive tension holds the jaw slightly open (clinical rest position: a 2-4 mm gap).
-TEST(JawModel, PassiveRestPositionUnderGravity) {
+class JawRest : public ::testing::TestWithParam<bool> {
+ protected:
+  void SetUp() override { g_rigid = GetParam(); }
+  void TearDown() override { g_rigid = false; }
+};
+
+TEST_P(JawRest, PassiveRestPositionUnderGravity) {
   Eigen::Vector4d z(0.01, 0.0005, 0.0, 0.0);  // theta, s, hyoid_x, hyoid_y
   const Eigen::VectorXd a = Eigen::VectorXd::Constant(17, 1e-4);
   auto residual = [&](const Eigen::Vector4d& q) {
@@ -215,7 +264,7 @@ TEST(JawModel, PassiveRestPositionUnderGravity) {
 // The jaw held closer to occlusion than its passive rest (0.25 mm gap, teeth not yet in
 // contact): with every closer at the same activation a_c, solve for a_c and the free
 // coordinates (condyle, hyoid) so that all accelerations vanish. Low closer activation.
-TEST(JawModel, ClosedJawStaticEquilibriumUnderGravity) {
+TEST_P(JawRest, ClosedJawStaticEquilibriumUnderGravity) {
   const std::vector<int> closers = closerIndices();
   const double gap_mm = 0.25;
   const double theta = gap_mm * 1e-3 / 0.0794;
@@ -246,3 +295,6 @@ TEST(JawModel, ClosedJawStaticEquilibriumUnderGravity) {
   std::printf("[ rest     ] gap %.2f mm held by closer activation %.5f; s = %.3f mm, hyoid (%.3f, %.3f) mm\n",
               gap_mm, z[0], 1e3 * z[1], 1e3 * z[2], 1e3 * z[3]);
 }
+
+INSTANTIATE_TEST_SUITE_P(Tendons, JawRest, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "Rigid" : "Elastic"; });
