@@ -820,6 +820,7 @@ class Outputs final : public PointFunction {
     VectorX<double> tau;
     VectorX<Dual> taud;
     std::vector<double> dense;  // dense scratch rows of the Jacobian (outputs x inputs)
+    std::vector<double> local;  // one muscle's rows' derivatives by its local inputs
   };
   std::unique_ptr<FunctionWorkspace> createWorkspace() const override {
     return std::make_unique<Ws>(*c_);
@@ -850,13 +851,14 @@ class Outputs final : public PointFunction {
       }
     }
   }
-  /// Muscle-local outputs for muscle m (T = double or Dual on local inputs).
+  /// Muscle-local rows of muscle m added into y, from its musculotendon length L (m) and
+  /// lengthening velocity Ldot (m/s) (T = double or Dual on local inputs; `ft` is not used for
+  /// a rigid tendon).
   template <class T>
-  void muscleOutputs(const Core& k, int m, const T& e, const T& a, const T& ft, const T* qs,
-                     const T* vs, T* y, double sign_basal) const {
-    T ts[16];
-    MuscleOutputs<T> mo;
-    k.muscleLocal(m, a, ft, qs, vs, ts, &mo);
+  void muscleRows(const Core& k, int m, const T& e, const T& a, const T& ft, const T& L,
+                  const T& Ldot, T* y) const {
+    const MuscleOutputs<T> mo =
+        k.rigid[m] ? k.muscles[m].calcRigid(a, L, Ldot) : k.muscles[m].calcExplicit(a, ft, L, Ldot);
     const MetabolicRates<T> rates = k.metabolicRates(m, e, a, mo);
     for (size_t r = 0; r < specs_.size(); ++r) {
       const auto& s = specs_[r];
@@ -866,7 +868,7 @@ class Outputs final : public PointFunction {
         case OutSpec::MetabolicMuscle:
           if (s.index == m) y[r] += rates.total;
           break;
-        case OutSpec::MuscleForce:  // rigid tendons (elastic: F0 F~T, set by the caller)
+        case OutSpec::MuscleForce:  // rigid tendons (elastic: F0 F~T, set by initRows)
           if (s.index == m && k.rigid[m]) y[r] += mo.tendon_force;
           break;
         case OutSpec::MetabolicTerm:
@@ -887,12 +889,12 @@ class Outputs final : public PointFunction {
         return true;
     return false;
   }
-  /// Rows computed by muscleOutputs (metabolic rows and rigid-tendon muscle forces).
+  /// Rows computed by muscleRows (metabolic rows and rigid-tendon muscle forces).
   bool muscleRow(const OutSpec& s) const {
     return s.kind >= OutSpec::Metabolic || (s.kind == OutSpec::MuscleForce && c_->rigid[s.index]);
   }
-  void doEval(FunctionWorkspace* b, const double* w, double* y) const override {
-    auto& ws = static_cast<Ws&>(*b);
+  /// Constant and state-only rows (basal rate, elastic muscle forces F0 F~T); zero elsewhere.
+  void initRows(const double* w, double* y) const {
     const Core& k = *c_;
     for (size_t r = 0; r < specs_.size(); ++r) {
       y[r] = 0.0;
@@ -900,22 +902,32 @@ class Outputs final : public PointFunction {
       if (specs_[r].kind == OutSpec::MuscleForce && !k.rigid[specs_[r].index])
         y[r] = k.muscles[specs_[r].index].parameters().max_isometric_force * w[k.ift(specs_[r].index)];
     }
-    if (kin_) {
-      for (int j = 0; j < k.nq; ++j) ws.q[j] = w[k.iq(j)], ws.v[j] = w[k.iv(j)];
-      ws.tau.setZero();
-      std::vector<double> tmp(specs_.size(), 0.0);
-      kinematic(k, ws.sk, ws.q, ws.v, ws.tau, tmp.data());
-      for (size_t r = 0; r < specs_.size(); ++r)
-        if (specs_[r].kind <= OutSpec::MarkerVel) y[r] = tmp[r];
-    }
+  }
+  /// Kinematic rows (com, markers, ground forces) in double.
+  void kinematicRows(Ws& ws, const double* w, double* y) const {
+    const Core& k = *c_;
+    for (int j = 0; j < k.nq; ++j) ws.q[j] = w[k.iq(j)], ws.v[j] = w[k.iv(j)];
+    ws.tau.setZero();
+    std::vector<double> tmp(specs_.size(), 0.0);
+    kinematic(k, ws.sk, ws.q, ws.v, ws.tau, tmp.data());
+    for (size_t r = 0; r < specs_.size(); ++r)
+      if (specs_[r].kind <= OutSpec::MarkerVel) y[r] = tmp[r];
+  }
+  void doEval(FunctionWorkspace* b, const double* w, double* y) const override {
+    auto& ws = static_cast<Ws&>(*b);
+    const Core& k = *c_;
+    initRows(w, y);
+    if (kin_) kinematicRows(ws, w, y);
     if (met_) {
-      double qs[16], vs[16];
+      double qs[16], g[16];
       for (int m = 0; m < k.nm; ++m) {
         if (!needsMuscle(m)) continue;
         const auto& sp = k.paths[m]->spannedCoordinates();
-        for (size_t j = 0; j < sp.size(); ++j) qs[j] = w[k.iq(sp[j])], vs[j] = w[k.iv(sp[j])];
-        muscleOutputs(k, m, w[k.ie(m)], w[k.ia(m)], k.rigid[m] ? 0.0 : w[k.ift(m)], qs, vs, y,
-                      1.0);
+        for (size_t j = 0; j < sp.size(); ++j) qs[j] = w[k.iq(sp[j])];
+        double L, Ldot = 0.0;
+        k.paths[m]->lengthAndGradient(qs, L, g);
+        for (size_t j = 0; j < sp.size(); ++j) Ldot += g[j] * w[k.iv(sp[j])];
+        muscleRows(k, m, w[k.ie(m)], w[k.ia(m)], k.rigid[m] ? 0.0 : w[k.ift(m)], L, Ldot, y);
       }
     }
   }
@@ -923,7 +935,8 @@ class Outputs final : public PointFunction {
                       double* jac) const override {
     auto& ws = static_cast<Ws&>(*b);
     const Core& k = *c_;
-    doEval(b, w, y);
+    initRows(w, y);
+    if (kin_) kinematicRows(ws, w, y);  // the muscle rows' values come with their derivatives
     const int nw = numInputs();
     // dense scratch rows
     ws.dense.assign(specs_.size() * static_cast<size_t>(nw), 0.0);
@@ -959,29 +972,55 @@ class Outputs final : public PointFunction {
       }
     }
     if (met_) {
+      // Each muscle: AD over its local inputs (e, a, F~T, L, dL/dt) (a rigid tendon has no F~T),
+      // chained with the path's gradient g and Hessian H as in the dynamics:
+      // dL/dq_s = g, d(dL/dt)/dq_s = H v_s, d(dL/dt)/dv_s = g.
       std::vector<Dual> yd(specs_.size());
+      double qs[16], vs[16], g[16], H[256], Hv[16];
       for (int m = 0; m < k.nm; ++m) {
         if (!needsMuscle(m)) continue;
         const auto& sp = k.paths[m]->spannedCoordinates();
         const int ns = static_cast<int>(sp.size());
-        // (e, a, F~T, q_s, v_s); a rigid tendon has no F~T input (-1: not seeded)
-        std::vector<int> idx = {k.ie(m), k.ia(m), k.rigid[m] ? -1 : k.ift(m)};
-        for (int j : sp) idx.push_back(k.iq(j));
-        for (int j : sp) idx.push_back(k.iv(j));
-        const int n = static_cast<int>(idx.size());
-        Dual in[3 + 32];
+        for (int j = 0; j < ns; ++j) qs[j] = w[k.iq(sp[j])], vs[j] = w[k.iv(sp[j])];
+        double L, Ldot = 0.0;
+        k.paths[m]->lengthGradientHessian(qs, L, g, H);
+        for (int j = 0; j < ns; ++j) {
+          Ldot += g[j] * vs[j];
+          Hv[j] = 0.0;
+          for (int i = 0; i < ns; ++i) Hv[j] += H[j * ns + i] * vs[i];
+        }
+        const bool rig = k.rigid[m] != 0;
+        // local inputs: e, a, [F~T], L, Ldot
+        const double x[5] = {w[k.ie(m)], w[k.ia(m)], rig ? L : w[k.ift(m)], rig ? Ldot : L, Ldot};
+        const int n = rig ? 4 : 5;
+        ws.local.assign(5 * specs_.size(), 0.0);  // d(row r)/d(local input i) at [i * rows + r]
+        auto dy = [&](int i, size_t r) -> double& { return ws.local[i * specs_.size() + r]; };
         for (int cst = 0; cst < n; cst += kChunk) {
+          Dual in[5];
           for (int i = 0; i < n; ++i) {
-            in[i] = Dual(idx[i] < 0 ? 0.0 : w[idx[i]]);
+            in[i] = Dual(x[i]);
             in[i].derivatives().setZero();
-            if (idx[i] >= 0 && i >= cst && i < cst + kChunk) in[i].derivatives()(i - cst) = 1.0;
+            if (i >= cst && i < cst + kChunk) in[i].derivatives()(i - cst) = 1.0;
           }
           for (auto& v : yd) v = Dual(0.0), v.derivatives().setZero();
-          muscleOutputs(k, m, in[0], in[1], in[2], in + 3, in + 3 + ns, yd.data(), 1.0);
+          if (rig) muscleRows(k, m, in[0], in[1], Dual(0.0), in[2], in[3], yd.data());
+          else muscleRows(k, m, in[0], in[1], in[2], in[3], in[4], yd.data());
           for (size_t r = 0; r < specs_.size(); ++r) {
             if (!muscleRow(specs_[r])) continue;
-            for (int d = 0; d < kChunk && cst + d < n; ++d)
-              if (idx[cst + d] >= 0) ws.dense[r * nw + idx[cst + d]] += der(yd[r], d);
+            if (cst == 0) y[r] += yd[r].value();
+            for (int d = 0; d < kChunk && cst + d < n; ++d) dy(cst + d, r) = der(yd[r], d);
+          }
+        }
+        const int iL = rig ? 2 : 3, iLd = iL + 1;
+        for (size_t r = 0; r < specs_.size(); ++r) {
+          if (!muscleRow(specs_[r])) continue;
+          double* row = ws.dense.data() + r * nw;
+          row[k.ie(m)] += dy(0, r);
+          row[k.ia(m)] += dy(1, r);
+          if (!rig) row[k.ift(m)] += dy(2, r);
+          for (int j = 0; j < ns; ++j) {
+            row[k.iq(sp[j])] += dy(iL, r) * g[j] + dy(iLd, r) * Hv[j];
+            row[k.iv(sp[j])] += dy(iLd, r) * g[j];
           }
         }
       }
