@@ -48,7 +48,9 @@
 #   smaller for the suprahyoids (e.g. anterior digastric 4.7 g vs 8.5 g here): vary sigma.
 #
 # MUSCLE MODEL CHOICES (dynopt's De Groote 2016 Hill model with an elastic tendon and the
-# normalised tendon force as state; doc section 4 says rigid tendons would be acceptable):
+# normalised tendon force as state; doc section 4 says rigid tendons would be acceptable, and the
+# jaw tasks in configs/speech/ use them: plant option rigid_tendons: ["*"], the tendons then stay
+# at l_ts and the tendon parameters below only matter for configs/speech/jaw_cycle_elastic.yaml):
 #  * Closed-jaw normalised fibre length k = 1.0 for every muscle (l_ts = L_rest - l_opt cos alpha).
 #    The doc proposes k = 0.9 for closers [E] (sarcomeres 2.27-2.55 um at closed jaw, van Eijden &
 #    Raadsheer 1992 [V]). Not used because the De Groote passive curve is slightly NEGATIVE below
