@@ -151,30 +151,23 @@ struct MusculoskeletalPlant::Core {
     }
   }
 
-  /// Muscle m: returns dF~T/dt (0 for a rigid tendon) and sets tau_s = r F^T (spanned
-  /// coordinates, local order); `ft` is not used for a rigid tendon.
-  template <class T>
-  T muscleLocal(int m, const T& a, const T& ft, const T* qs, const T* vs, T* tau_s,
-                MuscleOutputs<T>* out = nullptr) const {
+  /// Muscle m (paths without a shared surrogate group), in double: returns dF~T/dt (0 for a
+  /// rigid tendon) and sets tau_s = r F^T (spanned coordinates, local order); `ft` is not used
+  /// for a rigid tendon.
+  double muscleLocal(int m, double a, double ft, const double* qs, const double* vs,
+                     double* tau_s) const {
     const auto& sp = paths[m]->spannedCoordinates();
     const int k = static_cast<int>(sp.size());
-    T L;
-    T grad[16];
+    double L, grad[16], Ldot = 0.0;
     paths[m]->lengthAndGradient(qs, L, grad);
-    T Ldot = T(0.0);
     for (int j = 0; j < k; ++j) Ldot += grad[j] * vs[j];
     if (rigid[m]) {
-      const T F = out ? (*out = muscles[m].calcRigid(a, L, Ldot)).tendon_force
-                      : muscles[m].calcRigidTendonForce(a, L, Ldot);
+      const double F = muscles[m].calcRigidTendonForce(a, L, Ldot);
       for (int j = 0; j < k; ++j) tau_s[j] = -grad[j] * F;
-      return T(0.0);
+      return 0.0;
     }
     const double F0 = muscles[m].parameters().max_isometric_force;
     for (int j = 0; j < k; ++j) tau_s[j] = -grad[j] * (F0 * ft);
-    if (out) {
-      *out = muscles[m].calcExplicit(a, ft, L, Ldot);
-      return out->norm_tendon_force_derivative;
-    }
     return muscles[m].calcNormTendonForceDerivative(a, ft, L, Ldot);
   }
 

@@ -33,6 +33,7 @@
 #include "bodies/skeleton/skeleton_algorithms.hpp"
 #include "tasks/musculoskeletal/musculoskeletal_setup.hpp"
 #include "tasks/musculoskeletal/static_equilibrium.hpp"
+#include "tests/bench/bench_timing.hpp"
 
 namespace {
 
@@ -44,21 +45,11 @@ constexpr int kRepeats = 15;
 
 volatile double g_sink = 0.0;
 
-struct Timing {
-  double median = 0.0, min = 0.0;  ///< microseconds per call
-};
+using bench::Timing;
 
 template <class F>
 Timing time(int calls, F&& body) {
-  std::vector<double> samples;
-  for (int r = 0; r < kRepeats; ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int i = 0; i < calls; ++i) body(i % kStates);
-    const auto t1 = std::chrono::steady_clock::now();
-    samples.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count() / calls);
-  }
-  std::sort(samples.begin(), samples.end());
-  return {samples[kRepeats / 2], samples.front()};
+  return bench::timeCalls(calls, kStates, kRepeats, body);
 }
 
 void report(const char* what, const Timing& t, double target) {

@@ -133,18 +133,32 @@ TEST(JawModel, MomentArmsMatchTheParameterTable) {
   EXPECT_NEAR(mass, 0.186, 0.005);
 }
 
+namespace {
+
+/// A random moving state of the jaw: opening 0.02-0.17 rad, condyle 0-4 mm forward, hyoid
+/// within +-1 mm, speeds up to 1 rad/s and 15 mm/s, activations 0.01-0.21 (elastic tendons at
+/// their isometric equilibrium) and excitations e in [0, 1].
+void randomMovingState(const tasks::MusculoskeletalSetup& s, std::mt19937& rng, Eigen::VectorXd& x,
+                       Eigen::VectorXd& e) {
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  Eigen::VectorXd q(kQ), a(17);
+  q << 0.02 + 0.15 * U(rng), 0.004 * U(rng), 0.002 * (U(rng) - 0.5), 0.002 * (U(rng) - 0.5);
+  e.resize(17);
+  for (int m = 0; m < 17; ++m) a[m] = 0.01 + 0.2 * U(rng), e[m] = U(rng);
+  x = tasks::restingState(s, q, a);
+  for (int i = 0; i < kQ; ++i) x[kQ + i] = (i < 1 ? 2.0 : 0.03) * (U(rng) - 0.5);
+}
+
+}  // namespace
+
 TEST(JawModel, DynamicsJacobianMatchesFiniteDifferences) {
   const auto& s = setup();
   const auto& f = *s.plant->dynamics();
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> U(0.0, 1.0);
   for (int trial = 0; trial < 4; ++trial) {
-    Eigen::VectorXd q(kQ);
-    q << 0.02 + 0.15 * U(rng), 0.004 * U(rng), 0.002 * (U(rng) - 0.5), 0.002 * (U(rng) - 0.5);
-    Eigen::VectorXd a(17), e(17);
-    for (int m = 0; m < 17; ++m) a[m] = 0.01 + 0.2 * U(rng), e[m] = U(rng);
-    Eigen::VectorXd x = tasks::restingState(s, q, a);
-    for (int i = 0; i < kQ; ++i) x[kQ + i] = (i < 1 ? 2.0 : 0.03) * (U(rng) - 0.5);
+    Eigen::VectorXd x, e;
+    randomMovingState(s, rng, x, e);
     for (int m = 0; m < 17; ++m) x[2 * kQ + 17 + m] *= 0.8 + 0.4 * U(rng);  // off equilibrium
     const DerivativeReport r = checkPointFunction(f, pointInput(x, e), 1e-7, 1e-4);
     EXPECT_TRUE(r.ok(1e-4)) << "trial " << trial << ": max error " << r.max_error << " at "
@@ -170,14 +184,9 @@ TEST(JawModel, RigidTendonDerivativesMatchFiniteDifferences) {
                                    "metabolic/mechanical_work", "muscle_force/masseter_deep",
                                    "marker/lower_incisor/y"});
   std::mt19937 rng(11);
-  std::uniform_real_distribution<double> U(0.0, 1.0);
   for (int trial = 0; trial < 4; ++trial) {
-    Eigen::VectorXd q(kQ);
-    q << 0.02 + 0.15 * U(rng), 0.004 * U(rng), 0.002 * (U(rng) - 0.5), 0.002 * (U(rng) - 0.5);
-    Eigen::VectorXd a(17), e(17);
-    for (int m = 0; m < 17; ++m) a[m] = 0.01 + 0.2 * U(rng), e[m] = U(rng);
-    Eigen::VectorXd x = tasks::restingState(s, q, a);
-    for (int i = 0; i < kQ; ++i) x[kQ + i] = (i < 1 ? 2.0 : 0.03) * (U(rng) - 0.5);
+    Eigen::VectorXd x, e;
+    randomMovingState(s, rng, x, e);
     // step 1e-7 (times max(1, |w|)): the hyoid coordinates span millimetres and the 10 g
     // hyoid's accelerations reach 1e3 m/s^2; a 1e-6 step leaves ~4e-6 truncation error
     const DerivativeReport r = checkPointFunction(f, pointInput(x, e), 1e-7, 1e-6);
