@@ -324,6 +324,50 @@ pid_t launchPoint(const SweepConfig& cfg, const SweepPoint& p, const std::string
   return pid;
 }
 
+/// Runs `exe check TASK` with the overrides of the grid's first point, before any point is
+/// launched: a bad --set key or value (or a task that does not build) is reported once, with
+/// the task checker's message, instead of as one failed run per point.
+/// \throws InputError with that message.
+void preflight(const SweepConfig& cfg, const std::string& exe) {
+  std::vector<std::string> args = {exe, "check", cfg.task};
+  for (const auto& s : pointOverrides(cfg, std::vector<int>(cfg.axes.size(), 0)))
+    args.push_back("--set=" + s);
+  int fds[2];
+  if (pipe(fds) != 0) throw InternalError("pipe failed");
+  const pid_t pid = fork();
+  if (pid < 0) throw InternalError("fork failed");
+  if (pid == 0) {
+    close(fds[0]);
+    dup2(fds[1], 2);
+    const int null = open("/dev/null", O_WRONLY);
+    if (null >= 0) dup2(null, 1);
+    close(fds[1]);
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(exe.c_str(), argv.data());
+    _exit(127);
+  }
+  close(fds[1]);
+  std::string err;
+  char buf[4096];
+  for (ssize_t n; (n = read(fds[0], buf, sizeof buf)) != 0;) {
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
+    err.append(buf, static_cast<size_t>(n));
+  }
+  close(fds[0]);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return;
+  while (!err.empty() && err.back() == '\n') err.pop_back();
+  throw InputError("sweep: the task does not build with the sweep's overrides (dynopt check " +
+                   cfg.task + " at the first grid point):\n" + err);
+}
+
 /// True when the point has a post command to run (its `creates` file is missing).
 bool needsPost(const SweepConfig& cfg, const SweepPoint& p) {
   return !cfg.post.empty() && !fs::exists(fs::path(p.dir) / cfg.post.creates);
@@ -672,6 +716,7 @@ void writeSweepTable(const SweepConfig& cfg) {
 }
 
 int runSweep(const SweepConfig& cfg, const std::string& exe, bool) {
+  preflight(cfg, exe);  // before anything is written
   fs::create_directories(cfg.output);
   auto chains = sweepChains(cfg);
   signal(SIGINT, onSigint);

@@ -467,6 +467,24 @@ TEST(Cli, CheckSweepBuildsTheTaskAtTheGridCorners) {
   EXPECT_TRUE(box.folders().empty());
 }
 
+TEST(Cli, SweepWithABadOverrideFailsOnceBeforeAnyPoint) {
+  Sandbox box;
+  box.write("di.yaml", kBase);
+  box.write("s.yaml", "task: di.yaml\noutput: out\naxes:\n  - {key: problem.time.final, values: [1, 2]}\n");
+  // a key the task does not have: one message from the task checker, exit 2, nothing written
+  const Result r = box.run("sweep s.yaml --set transcription.intervalz=10");
+  EXPECT_EQ(r.code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("the task does not build with the sweep's overrides"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("transcription.intervalz"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("FAILED"), std::string::npos) << "no point may be launched:\n" << r.err;
+  EXPECT_TRUE(box.folders().empty());
+  // a good override runs
+  const Result ok = box.run("sweep s.yaml --set transcription.intervals=10");
+  EXPECT_EQ(ok.code, 0) << ok.err;
+  EXPECT_TRUE(fs::exists(box.dir() / "out" / "table.csv"));
+}
+
 TEST(Cli, ResolvedConfigRepeatsTheRun) {
   Sandbox box;
   const std::string ex = std::string(DYNOPT_SOURCE_DIR) + "/configs/examples/brachistochrone.yaml";
