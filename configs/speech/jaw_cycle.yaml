@@ -28,9 +28,9 @@ plant:
   model: ../models/jaw_hyoid.yaml
   # Rigid tendons (tendon at its slack length, no tendon-force states): the doc's choice for the
   # jaw (section 4: "rigid tendons are acceptable because l_ts/l_opt <= about 3"; ArtiSynth's
-  # Peck muscles have inextensible tendons). 25 states instead of 42; the energies are 1-7 %
-  # above the elastic-tendon model's (speech/README.md, "Tendons"). The elastic model:
-  # --set 'plant.rigid_tendons=[]'.
+  # Peck muscles have inextensible tendons). 25 states instead of 42; the energies are a median
+  # 3 % above the elastic-tendon model's (speech/README.md, "Tendons"). The elastic model, with
+  # its own guess and tendon-force bounds: jaw_cycle_elastic.yaml.
   rigid_tendons: ["*"]
 problem:
   time: {initial: 0.0, final: 0.2}

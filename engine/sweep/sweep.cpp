@@ -294,6 +294,30 @@ std::vector<std::string> pointOverrides(const SweepConfig& cfg, const std::vecto
 
 namespace {
 
+/// Forks and executes args (args[0] is the program, looked up on PATH when `search_path`).
+/// The child's stdout goes to the file `log` (truncated), or to /dev/null when `log` is empty;
+/// its stderr goes to `err_fd` when >= 0, else with stdout. The child ignores SIGINT (the sweep
+/// decides) and gets SIGTERM when the sweep dies. Returns the child's pid.
+pid_t spawn(std::vector<std::string> args, const std::string& log, int err_fd = -1,
+            bool search_path = false) {
+  const pid_t pid = fork();
+  if (pid < 0) throw InternalError("fork failed");
+  if (pid > 0) return pid;
+  prctl(PR_SET_PDEATHSIG, SIGTERM);
+  signal(SIGINT, SIG_IGN);
+  const int out = open(log.empty() ? "/dev/null" : log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (out >= 0) dup2(out, 1);
+  if (err_fd >= 0) dup2(err_fd, 2);
+  else if (out >= 0) dup2(out, 2);
+  if (out >= 0) close(out);
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  if (search_path) execvp(argv[0], argv.data());
+  else execv(argv[0], argv.data());
+  _exit(127);
+}
+
 pid_t launchPoint(const SweepConfig& cfg, const SweepPoint& p, const std::string& exe,
                   const std::string& warm) {
   std::vector<std::string> args = {exe, "run", cfg.task, "-o", p.dir};
@@ -303,25 +327,7 @@ pid_t launchPoint(const SweepConfig& cfg, const SweepPoint& p, const std::string
     args.push_back("--set=problem.guess.file=\"\"");
     args.push_back("--set=problem.guess.result=" + warm);
   }
-  const std::string log = p.dir + ".log";
-  const pid_t pid = fork();
-  if (pid < 0) throw InternalError("fork failed");
-  if (pid == 0) {
-    prctl(PR_SET_PDEATHSIG, SIGTERM);
-    signal(SIGINT, SIG_IGN);  // the sweep decides; children stop on SIGTERM
-    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd >= 0) {
-      dup2(fd, 1);
-      dup2(fd, 2);
-      close(fd);
-    }
-    std::vector<char*> argv;
-    for (auto& s : args) argv.push_back(s.data());
-    argv.push_back(nullptr);
-    execv(exe.c_str(), argv.data());
-    _exit(127);
-  }
-  return pid;
+  return spawn(std::move(args), p.dir + ".log");
 }
 
 /// Runs `exe check TASK` with the overrides of the grid's first point, before any point is
@@ -332,22 +338,9 @@ void preflight(const SweepConfig& cfg, const std::string& exe) {
   std::vector<std::string> args = {exe, "check", cfg.task};
   for (const auto& s : pointOverrides(cfg, std::vector<int>(cfg.axes.size(), 0)))
     args.push_back("--set=" + s);
-  int fds[2];
-  if (pipe(fds) != 0) throw InternalError("pipe failed");
-  const pid_t pid = fork();
-  if (pid < 0) throw InternalError("fork failed");
-  if (pid == 0) {
-    close(fds[0]);
-    dup2(fds[1], 2);
-    const int null = open("/dev/null", O_WRONLY);
-    if (null >= 0) dup2(null, 1);
-    close(fds[1]);
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(exe.c_str(), argv.data());
-    _exit(127);
-  }
+  int fds[2];  // the child's stderr; close-on-exec, so the child keeps only its fd 2
+  if (pipe2(fds, O_CLOEXEC) != 0) throw InternalError("pipe failed");
+  const pid_t pid = spawn(std::move(args), "", fds[1]);
   close(fds[1]);
   std::string err;
   char buf[4096];
@@ -382,25 +375,7 @@ pid_t launchPost(const SweepConfig& cfg, const SweepPoint& p, const std::string&
         a.replace(at, key.size(), val);
     args.push_back(a);
   }
-  const std::string log = p.dir + ".post.log";
-  const pid_t pid = fork();
-  if (pid < 0) throw InternalError("fork failed");
-  if (pid == 0) {
-    prctl(PR_SET_PDEATHSIG, SIGTERM);
-    signal(SIGINT, SIG_IGN);
-    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd >= 0) {
-      dup2(fd, 1);
-      dup2(fd, 2);
-      close(fd);
-    }
-    std::vector<char*> argv;
-    for (auto& s : args) argv.push_back(s.data());
-    argv.push_back(nullptr);
-    execvp(argv[0], argv.data());
-    _exit(127);
-  }
-  return pid;
+  return spawn(std::move(args), p.dir + ".post.log", -1, true);
 }
 
 std::string describePoint(const SweepConfig& cfg, const SweepPoint& p) {
