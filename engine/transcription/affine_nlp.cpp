@@ -277,7 +277,7 @@ void AffineNlp::hessianContributions(double sigma, const double* lambda, Emit&& 
     for (int i : o.den_cols)
       for (int j : o.den_cols)
         if (i >= j)
-          emit(i, j, (i == j ? 1.0 : 1.0) * c2 * tmp_grad_den_[i] * tmp_grad_den_[j]);
+          emit(i, j, c2 * tmp_grad_den_[i] * tmp_grad_den_[j]);
   }
 }
 
