@@ -278,17 +278,14 @@ void DirectCollocation::setGuess(const Trajectory& g) {
   std::vector<double> z(nlp_->numVariables());
   nlp_->startPoint(z.data());
   const int npts = static_cast<int>(tau_.size());
-  const double t0 = problem_.time.initial;
-  double t1 = problem_.time.guess();
   if (!g.time.empty() && tf_var_ >= 0) {
-    t1 = std::clamp(g.time.back(), problem_.time.final.lower, problem_.time.final.upper);
+    const double t1 =
+        std::clamp(g.time.back(), problem_.time.final.lower, problem_.time.final.upper);
     z[tf_var_] = nlp_->scaledFromPhysical(tf_var_, t1);
   }
   // guess times are mapped by normalised time so that guesses of another duration still fit
   const double g0 = g.time.empty() ? 0.0 : g.time.front();
   const double g1 = g.time.empty() ? 1.0 : g.time.back();
-  double zl_dummy;
-  (void)zl_dummy;
   std::vector<double> zl(z.size()), zu(z.size()), gl(nlp_->numConstraints()),
       gu(nlp_->numConstraints());
   nlp_->bounds(zl.data(), zu.data(), gl.data(), gu.data());
@@ -316,7 +313,6 @@ void DirectCollocation::setGuess(const Trajectory& g) {
     const int c = indexOf(g.parameter_names, problem_.parameters[l].name);
     if (c >= 0 && c < g.parameters.size()) put(pv_[l], g.parameters(c));
   }
-  (void)t0;
   nlp_->setStartPoint(z);
 }
 

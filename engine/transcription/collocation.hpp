@@ -80,7 +80,6 @@ class DirectCollocation final : public Transcription {
   int tf_var_ = -1;
   std::vector<int> mesh_point_;  // point index of mesh point k
   int mid_stride_ = 1;           // 2 for HS (points interleave mesh and midpoints)
-  std::vector<int> rows_agg_;    // aggregate per constraint row, for maxViolation
 };
 
 }  // namespace dynopt
