@@ -27,19 +27,6 @@ namespace dynopt {
 
 class RegistrySet;
 
-template <>
-struct EnumNames<Normalisation> {
-  static constexpr std::array<std::pair<Normalisation, std::string_view>, 3> names{
-      {{Normalisation::None, "none"},
-       {Normalisation::Duration, "duration"},
-       {Normalisation::Displacement, "displacement"}}};
-};
-template <>
-struct EnumNames<EndpointSide> {
-  static constexpr std::array<std::pair<EndpointSide, std::string_view>, 2> names{
-      {{EndpointSide::Initial, "initial"}, {EndpointSide::Final, "final"}}};
-};
-
 /// Where `plant_output` is evaluated.
 enum class OutputAt { Integral, Initial, Final };
 template <>

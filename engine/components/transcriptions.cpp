@@ -11,15 +11,6 @@ namespace dynopt {
 
 namespace {
 
-CollocationOptions collocationOptions(const CollocationConfig& c, CollocationScheme s) {
-  CollocationOptions o;
-  o.scheme = s;
-  o.intervals = c.intervals;
-  o.controls = c.controls;
-  o.control_nodes = c.control_nodes;
-  return o;
-}
-
 void requireLimitedMemory(const char* type, const TranscriptionContext& ctx) {
   if (ctx.hessian != HessianMode::Exact) return;
   const std::string what = std::string(type) +
@@ -29,49 +20,28 @@ void requireLimitedMemory(const char* type, const TranscriptionContext& ctx) {
   ctx.fail("type", what);
 }
 
-ShootingOptions shootingOptions(const ShootingConfig& c, int intervals) {
-  ShootingOptions o;
-  o.intervals = intervals;
-  o.control_nodes = c.control_nodes;
-  o.rtol = c.rtol;
-  o.atol = c.atol;
-  o.path_points_per_interval = c.path_points_per_interval;
-  o.sensitivity_error_control = c.sensitivity_error_control;
-  o.staggered_corrector = c.staggered_corrector;
-  o.restart_at_nodes = c.restart_at_nodes;
-  o.threads = c.threads;
-  return o;
-}
-
 }  // namespace
 
-TranscriptionPtr buildTrapezoidal(const CollocationConfig& c, const TranscriptionContext& ctx) {
-  return std::make_unique<DirectCollocation>(*ctx.problem,
-                                             collocationOptions(c, CollocationScheme::Trapezoidal));
+TranscriptionPtr buildCollocation(const CollocationOptions& c, const TranscriptionContext& ctx) {
+  return std::make_unique<DirectCollocation>(*ctx.problem, c);
 }
 
-TranscriptionPtr buildHermiteSimpson(const HermiteSimpsonConfig& c,
+TranscriptionPtr buildSingleShooting(const SingleShootingConfig& c,
                                      const TranscriptionContext& ctx) {
-  CollocationOptions o = collocationOptions(c, CollocationScheme::HermiteSimpson);
-  o.interpolate_control_midpoints = c.interpolate_control_midpoints;
-  return std::make_unique<DirectCollocation>(*ctx.problem, o);
-}
-
-TranscriptionPtr buildSingleShooting(const ShootingConfig& c, const TranscriptionContext& ctx) {
   requireLimitedMemory("single_shooting", ctx);
-  return std::make_unique<ShootingTranscription>(*ctx.problem, shootingOptions(c, 1));
+  return std::make_unique<ShootingTranscription>(*ctx.problem, c);
 }
 
 TranscriptionPtr buildMultipleShooting(const MultipleShootingConfig& c,
                                        const TranscriptionContext& ctx) {
   requireLimitedMemory("multiple_shooting", ctx);
-  return std::make_unique<ShootingTranscription>(*ctx.problem, shootingOptions(c, c.intervals));
+  return std::make_unique<ShootingTranscription>(*ctx.problem, c);
 }
 
 // ---------------------------------------------------------------------------------------------
 
 void IpoptConfig::validate(const ConfigChecker& c) const {
-  for (const auto& [k, v] : ipopt.items) {
+  for (const auto& [k, v] : extra.items) {
     if (k == "linear_solver" && v != "mumps") {
       const bool aborts = v == "ma97";
       c.fail("ipopt.linear_solver",
@@ -100,28 +70,8 @@ void IpoptConfig::validate(const ConfigChecker& c) const {
   }
 }
 
-IpoptOptions IpoptConfig::options() const {
-  IpoptOptions o;
-  o.max_iterations = max_iterations;
-  o.tolerance = tolerance;
-  o.constraint_tolerance = constraint_tolerance;
-  o.acceptable_tolerance = acceptable_tolerance;
-  o.hessian = hessian;
-  o.print_level = print_level;
-  o.progress = progress;
-  o.max_wall_time = max_wall_time;
-  o.mu_strategy = std::string(enumName(mu_strategy));
-  o.bound_relax_factor = bound_relax_factor;
-  o.mumps_permuting_scaling = mumps_permuting_scaling;
-  o.mumps_scaling = mumps_scaling;
-  o.mumps_pivot_order = mumps_pivot_order;
-  o.limited_memory_max_history = limited_memory_max_history;
-  for (const auto& [k, v] : ipopt.items) o.extra[k] = v;
-  return o;
-}
-
 IpoptOptions buildIpopt(const IpoptConfig& c, const SolverContext& ctx) {
-  if (!c.ipopt.empty()) {
+  if (!c.extra.empty()) {
     // Check the pass-through options against Ipopt's registry with a silent journalist.
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     Ipopt::SmartPtr<Ipopt::Journalist> quiet = new Ipopt::Journalist();
@@ -129,7 +79,7 @@ IpoptOptions buildIpopt(const IpoptConfig& c, const SolverContext& ctx) {
     std::vector<std::string> known;
     for (const auto& [name, opt] : app->RegOptions()->RegisteredOptionsList())
       known.push_back(name);
-    for (const auto& [k, v] : c.ipopt.items) {
+    for (const auto& [k, v] : c.extra.items) {
       const std::string key = "ipopt." + k;
       const auto opt = app->RegOptions()->GetOption(k);
       if (!Ipopt::IsValid(opt))
@@ -164,23 +114,23 @@ IpoptOptions buildIpopt(const IpoptConfig& c, const SolverContext& ctx) {
       }
     }
   }
-  return c.options();
+  return c;
 }
 
 // ---------------------------------------------------------------------------------------------
 
 void registerTranscriptions(RegistrySet& reg) {
   auto& t = transcriptionRegistry(reg);
-  t.add<CollocationConfig>("trapezoidal",
+  t.add<TrapezoidalConfig>("trapezoidal",
                            "direct collocation, trapezoidal defects and quadrature (2nd order)",
-                           buildTrapezoidal);
+                           buildCollocation);
   t.add<HermiteSimpsonConfig>("hermite_simpson",
                               "direct collocation, separated Hermite-Simpson (4th order)",
-                              buildHermiteSimpson, {"hs"});
-  t.add<ShootingConfig>("single_shooting",
-                        "one CVODES shooting interval, piecewise-linear control nodes "
-                        "(limited-memory Hessian only)",
-                        buildSingleShooting);
+                              buildCollocation, {"hs"});
+  t.add<SingleShootingConfig>("single_shooting",
+                              "one CVODES shooting interval, piecewise-linear control nodes "
+                              "(limited-memory Hessian only)",
+                              buildSingleShooting);
   t.add<MultipleShootingConfig>("multiple_shooting",
                                 "CVODES multiple shooting with continuity defects, "
                                 "piecewise-linear control nodes (limited-memory Hessian only)",

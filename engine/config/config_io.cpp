@@ -182,6 +182,12 @@ void ConfigChecker::fail(const std::string& key, const std::string& what) const 
   failAt(mark, path, what);
 }
 
+void ReadVisitor::retired(const char* key, const char* hint) const {
+  if (const ConfigNode::Entry* e = map_.findEntry(key))
+    failAt(e->key_mark, joinPath(path_, key),
+           std::string("'") + key + "' is no longer a key here: " + hint);
+}
+
 void ReadVisitor::finish(const std::vector<std::string>& extra_known) const {
   std::vector<std::string> valid = known_;
   valid.insert(valid.end(), extra_known.begin(), extra_known.end());

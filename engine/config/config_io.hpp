@@ -21,10 +21,11 @@
 /// included, for `config.resolved.yaml`) and `SchemaVisitor` (`dynopt describe`).
 ///
 /// Supported field types (see `ConfigTraits`): `bool`, `int`, `double` (`.inf` allowed),
-/// `std::string`, `FilePath`, enums with an `EnumNames` table, `Interval` (value or [lo, hi]),
-/// `std::vector<T>`, `std::optional<T>` (null = unset), `NamedList<T>` (an ordered map such as
-/// glob -> bounds), nested config structs, and `Component<Product, Context>` (a registered
-/// component chosen by its `type:` key).
+/// `std::string`, `FilePath`, enums with an `EnumNames` table (engine/core/enum_names.hpp),
+/// `Interval` (value or [lo, hi]), `std::vector<T>`, `std::optional<T>` (null = unset),
+/// `NamedList<T>` (engine/core/named_list.hpp: an ordered map such as glob -> bounds), nested
+/// config structs, and `Component<Product, Context>` (a registered component chosen by its
+/// `type:` key).
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -41,6 +42,8 @@
 
 #include "engine/config/config_node.hpp"
 #include "engine/config/source_map.hpp"
+#include "engine/core/enum_names.hpp"
+#include "engine/core/named_list.hpp"
 #include "engine/core/names.hpp"
 #include "engine/core/variable_info.hpp"
 
@@ -83,36 +86,6 @@ struct FilePath {
   bool empty() const { return path.empty(); }
   bool operator==(const FilePath&) const = default;
 };
-
-/// An ordered map from names (or glob patterns) to values, e.g. `{ "u": [-50, 50] }`.
-template <class T>
-struct NamedList {
-  std::vector<std::pair<std::string, T>> items;
-  bool empty() const { return items.empty(); }
-  bool operator==(const NamedList&) const = default;
-};
-
-/// Name table of an enum; specialise with
-/// `static constexpr std::array<std::pair<E, std::string_view>, N> names{{...}};`.
-template <class E>
-struct EnumNames;
-template <class E>
-concept NamedEnum = std::is_enum_v<E> && requires {
-  EnumNames<E>::names;
-};
-
-template <class E>
-requires NamedEnum<E> std::string_view enumName(E e) {
-  for (const auto& [v, n] : EnumNames<E>::names)
-    if (v == e) return n;
-  return "?";
-}
-template <class E>
-requires NamedEnum<E> std::vector<std::string> enumNames() {
-  std::vector<std::string> out;
-  for (const auto& [v, n] : EnumNames<E>::names) out.emplace_back(n);
-  return out;
-}
 
 /// Cross-field checks in a config's optional `validate(const ConfigChecker&) const`.
 class ConfigChecker {
@@ -292,6 +265,9 @@ class ReadVisitor {
     checkLimits(e->value, field, p, o);
   }
 
+  /// A key the config no longer has (see `retiredKey`): fails at it when it is written.
+  void retired(const char* key, const char* hint) const;
+
   /// Rejects keys that no `operator()` call named (plus `extra_known`).
   void finish(const std::vector<std::string>& extra_known = {}) const;
 
@@ -314,6 +290,16 @@ class ReadVisitor {
   ReadContext& ctx_;
   std::vector<std::string> known_;
 };
+
+/// A key a config had and no longer has, named first in its `visit` (so that it is reported
+/// before, say, the missing key that replaced it) as
+/// `retiredKey(v, "output", "name the output with 'variable'")`: reading a file that still
+/// writes it fails at that key with the hint (how to say it now); `dynopt describe` and
+/// `config.resolved.yaml` do not show it.
+template <class V>
+void retiredKey(V& v, const char* key, const char* hint) {
+  if constexpr (requires { v.retired(key, hint); }) v.retired(key, hint);
+}
 
 /// Writes every field (defaults included).
 class WriteVisitor {

@@ -3,10 +3,13 @@
 /// Generic, task-agnostic point functions used to build costs and constraints from names:
 /// affine combinations of inputs, sums of powers, and an adapter that evaluates a point
 /// function of w = [t, x, u, p] at the initial or final point of the endpoint input e.
+#include <array>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
+#include "engine/core/enum_names.hpp"
 #include "engine/function/point_function.hpp"
 #include "engine/ocp/plant.hpp"
 
@@ -34,6 +37,11 @@ PointFunctionPtr makePowerSum(int num_inputs, std::vector<PowerTerm> terms, doub
                               double eps, std::string name);
 
 enum class EndpointSide { Initial, Final };
+template <>
+struct EnumNames<EndpointSide> {
+  static constexpr std::array<std::pair<EndpointSide, std::string_view>, 2> names{
+      {{EndpointSide::Initial, "initial"}, {EndpointSide::Final, "final"}}};
+};
 /// g(e) = f(w(e)) with w = [t0|tf, x0|xf, u0|uf, p] taken from the endpoint input e.
 PointFunctionPtr atEndpoint(const PointFunctionPtr& f, const EndpointLayout& el,
                             EndpointSide side);

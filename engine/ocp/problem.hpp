@@ -6,17 +6,33 @@
 /// \f$\int_{t_0}^{t_f} L_k(w(t))\,dt\f$ or an endpoint function \f$\phi_k(e)\f$, and the
 /// normaliser \f$D_k\f$ is 1, the duration \f$t_f - t_0\f$, or a displacement \f$d(e)\f$ (an endpoint
 /// function, e.g. forward travel of the pelvis), as in Moco's goal normalisation.
+#include <array>
 #include <cmath>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
+#include "engine/core/enum_names.hpp"
 #include "engine/core/variable_info.hpp"
 #include "engine/ocp/plant.hpp"
 
 namespace dynopt {
 
 enum class CostKind { Integral, Endpoint };
+template <>
+struct EnumNames<CostKind> {
+  static constexpr std::array<std::pair<CostKind, std::string_view>, 2> names{
+      {{CostKind::Integral, "integral"}, {CostKind::Endpoint, "endpoint"}}};
+};
 enum class Normalisation { None, Duration, Displacement };
+template <>
+struct EnumNames<Normalisation> {
+  static constexpr std::array<std::pair<Normalisation, std::string_view>, 3> names{
+      {{Normalisation::None, "none"},
+       {Normalisation::Duration, "duration"},
+       {Normalisation::Displacement, "displacement"}}};
+};
 
 struct CostTerm {
   std::string name;

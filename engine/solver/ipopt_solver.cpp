@@ -8,8 +8,9 @@
 
 #include <cmath>
 #include <cstdio>
-#include <mutex>
 #include <iostream>
+#include <map>
+#include <mutex>
 #include <sstream>
 
 #include "engine/core/error.hpp"
@@ -190,9 +191,10 @@ NlpResult IpoptSolver::solve(Nlp& nlp) const {
   NlpResult res;
   Stopwatch wall;
   keepSolverWorkspaceOnTheHeap();
-  if (opt_.extra.count("linear_solver") && opt_.extra.at("linear_solver") != "mumps")
-    throw InputError("solver.ipopt.linear_solver: only 'mumps' is available in Debian's Ipopt "
-                     "3.11 (the HSL solvers return Invalid_Option or abort the process)");
+  for (const auto& [k, v] : opt_.extra.items)
+    if (k == "linear_solver" && v != "mumps")
+        throw InputError("solver.ipopt.linear_solver: only 'mumps' is available in Debian's "
+                       "Ipopt 3.11 (the HSL solvers return Invalid_Option or abort the process)");
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->RethrowNonIpoptException(true);
   auto& o = *app->Options();
@@ -213,7 +215,7 @@ NlpResult IpoptSolver::solve(Nlp& nlp) const {
   num("tol", opt_.tolerance);
   num("constr_viol_tol", opt_.constraint_tolerance);
   num("acceptable_tol", opt_.acceptable_tolerance);
-  str("mu_strategy", opt_.mu_strategy);
+  str("mu_strategy", std::string(enumName(opt_.mu_strategy)));
   num("bound_relax_factor", opt_.bound_relax_factor);
   in("mumps_permuting_scaling", opt_.mumps_permuting_scaling);
   in("mumps_scaling", opt_.mumps_scaling);
@@ -224,7 +226,7 @@ NlpResult IpoptSolver::solve(Nlp& nlp) const {
                      "use limited_memory");
   str("hessian_approximation", exact ? "exact" : "limited-memory");
   in("limited_memory_max_history", opt_.limited_memory_max_history);
-  for (const auto& [k, v] : opt_.extra) setOption(o, k, v);
+  for (const auto& [k, v] : opt_.extra.items) setOption(o, k, v);
   if (app->Initialize("") != Ipopt::Solve_Succeeded)
     throw InternalError("Ipopt failed to initialise");
 
@@ -255,9 +257,8 @@ NlpResult IpoptSolver::solve(Nlp& nlp) const {
   res.ipopt_message = it != msgs.end() ? it->second : "unknown";
   if (Ipopt::IsValid(app->Statistics())) {
     res.iterations = app->Statistics()->IterationCount();
-    Number dinf, cviol, compl_, kkt, sdinf, scviol, scompl, skkt;
+    Number sdinf, scviol, scompl, skkt;  // scaled dual, primal, complementarity, overall
     app->Statistics()->Infeasibilities(sdinf, scviol, scompl, skkt);
-    (void)dinf; (void)cviol; (void)compl_; (void)kkt;
     res.constraint_violation = scviol;
   }
   if (res.z.empty()) {  // Ipopt bailed before finalize_solution: report the start point

@@ -8,37 +8,90 @@
 /// SIGINT handler of the command-line tool) that ends the solve after the current iteration and
 /// returns the current iterate flagged as interrupted. Ipopt 3.11 with MUMPS is not thread-safe:
 /// run parallel solves in separate processes.
+#include <array>
 #include <atomic>
 #include <functional>
-#include <map>
 #include <string>
-#include <variant>
+#include <string_view>
+#include <utility>
 #include <vector>
 
+#include "engine/core/enum_names.hpp"
+#include "engine/core/named_list.hpp"
 #include "engine/transcription/nlp.hpp"
 
 namespace dynopt {
 
+/// Second derivatives handed to Ipopt: exact (the NLP's Hessian of the Lagrangian) or
+/// limited-memory quasi-Newton (L-BFGS).
 enum class HessianMode { Exact, LimitedMemory };
+template <>
+struct EnumNames<HessianMode> {
+  static constexpr std::array<std::pair<HessianMode, std::string_view>, 2> names{
+      {{HessianMode::Exact, "exact"}, {HessianMode::LimitedMemory, "limited_memory"}}};
+};
 
+/// Ipopt's barrier parameter update (`mu_strategy`; the names are Ipopt's).
+enum class MuStrategy { Adaptive, Monotone };
+template <>
+struct EnumNames<MuStrategy> {
+  static constexpr std::array<std::pair<MuStrategy, std::string_view>, 2> names{
+      {{MuStrategy::Adaptive, "adaptive"}, {MuStrategy::Monotone, "monotone"}}};
+};
+
+/// The solver's options, and the keys of `solver: { type: ipopt, ... }` in a task file
+/// (`visit`, engine/config/config_io.hpp; the registered config adds only its cross-checks,
+/// engine/components/transcriptions.hpp).
 struct IpoptOptions {
   int max_iterations = 1000;
-  double tolerance = 1e-8;               ///< Ipopt `tol` (scaled NLP error)
-  double constraint_tolerance = 1e-6;    ///< `constr_viol_tol` (absolute, scaled units)
+  double tolerance = 1e-8;
+  double constraint_tolerance = 1e-6;
   double acceptable_tolerance = 1e-6;
   HessianMode hessian = HessianMode::Exact;
-  int print_level = 0;                   ///< Ipopt's own output 0..12
-  bool progress = true;                  ///< dynopt's one-line-per-iteration progress
-  double max_wall_time = 0.0;            ///< s; 0 = none (implemented in the callback)
-  std::string mu_strategy = "adaptive";
+  MuStrategy mu_strategy = MuStrategy::Adaptive;
   double bound_relax_factor = 1e-8;
   /// MUMPS options: permuting scaling 0 and scaling 0 were 2.6x faster on banded collocation
   int mumps_permuting_scaling = 0;
   int mumps_scaling = 0;
   int mumps_pivot_order = 7;
   int limited_memory_max_history = 6;
-  /// Any other Ipopt option, passed through (values as written: integers, reals or strings).
-  std::map<std::string, std::string> extra;
+  int print_level = 0;
+  bool progress = true;       ///< dynopt's one-line-per-iteration progress
+  double max_wall_time = 0.0;  ///< s; 0 = none (implemented in the callback)
+  /// Any other Ipopt option, passed through in the order written (values as written: integers,
+  /// reals or strings).
+  NamedList<std::string> extra;
+
+  template <class V>
+  void visit(V& v) {
+    v("max_iterations", max_iterations, "-", "Ipopt max_iter", {.min = 0});
+    v("tolerance", tolerance, "-", "Ipopt tol (scaled NLP error)",
+      {.min = 0.0, .min_exclusive = true});
+    v("constraint_tolerance", constraint_tolerance, "scaled",
+      "Ipopt constr_viol_tol (constraints in the NLP's scaled units)",
+      {.min = 0.0, .min_exclusive = true});
+    v("acceptable_tolerance", acceptable_tolerance, "-", "Ipopt acceptable_tol",
+      {.min = 0.0, .min_exclusive = true});
+    v("hessian", hessian, "-",
+      "exact second derivatives or limited-memory (L-BFGS) approximation (shooting: "
+      "limited_memory only)");
+    v("mu_strategy", mu_strategy, "-", "barrier parameter update");
+    v("bound_relax_factor", bound_relax_factor, "-", "Ipopt bound_relax_factor (0 = exact bounds)",
+      {.min = 0.0});
+    v("mumps_permuting_scaling", mumps_permuting_scaling, "-", "MUMPS permuting scaling",
+      {.min = 0, .max = 7});
+    v("mumps_scaling", mumps_scaling, "-", "MUMPS scaling", {.min = -2, .max = 77});
+    v("mumps_pivot_order", mumps_pivot_order, "-", "MUMPS pivot order", {.min = 0, .max = 7});
+    v("limited_memory_max_history", limited_memory_max_history, "-",
+      "L-BFGS history (hessian: limited_memory)", {.min = 0});
+    v("print_level", print_level, "-", "Ipopt's own console output", {.min = 0, .max = 12});
+    v("progress", progress, "-", "one progress line per iteration on stderr");
+    v("max_wall_time", max_wall_time, "s", "stop after this wall time (0 = no limit)",
+      {.min = 0.0});
+    v("ipopt", extra, "-",
+      "further Ipopt options, passed through unchanged (linear_solver: mumps only)");
+  }
+  bool operator==(const IpoptOptions&) const = default;
 };
 
 enum class SolveStatus { Converged, Acceptable, MaxIterations, Interrupted, WallTime, Infeasible, Failed };

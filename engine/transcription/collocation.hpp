@@ -13,10 +13,14 @@
 /// Controls are either values at every collocation point, or piecewise-linear *control nodes*
 /// shared by all points (the seed paper's parameterisation; first-order hold).
 /// Path constraints are imposed at mesh points. Variables are scaled from their bounds.
+#include <array>
 #include <memory>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
+#include "engine/core/enum_names.hpp"
 #include "engine/io/trajectory.hpp"
 #include "engine/ocp/problem.hpp"
 #include "engine/transcription/affine_nlp.hpp"
@@ -26,13 +30,34 @@ namespace dynopt {
 
 enum class CollocationScheme { Trapezoidal, HermiteSimpson };
 enum class ControlMode { MeshPoints, Nodes };
+template <>
+struct EnumNames<ControlMode> {
+  static constexpr std::array<std::pair<ControlMode, std::string_view>, 2> names{
+      {{ControlMode::MeshPoints, "mesh"}, {ControlMode::Nodes, "nodes"}}};
+};
 
+/// The options of a collocation, and the keys of `transcription: { type: trapezoidal |
+/// hermite_simpson, ... }` in a task file (`visit`, engine/config/config_io.hpp). The scheme
+/// is the registered type, not a key; `interpolate_control_midpoints` is Hermite-Simpson's.
 struct CollocationOptions {
   CollocationScheme scheme = CollocationScheme::HermiteSimpson;
-  int intervals = 50;                       ///< N, mesh intervals
+  int intervals = 50;                             ///< N, mesh intervals
   ControlMode controls = ControlMode::MeshPoints;
-  int control_nodes = 16;                   ///< for ControlMode::Nodes (>= 2)
-  bool interpolate_control_midpoints = false;  ///< HS: u_m = (u_k + u_{k+1}) / 2 as constraints
+  int control_nodes = 16;                         ///< for ControlMode::Nodes (>= 2)
+  bool interpolate_control_midpoints = false;     ///< HS: u_m = (u_k + u_{k+1}) / 2 as constraints
+
+  template <class V>
+  void visit(V& v) {
+    v("intervals", intervals, "-", "mesh intervals N (uniform mesh)", {.min = 1, .max = 1e6});
+    v("controls", controls, "-",
+      "controls as values at every collocation point (mesh) or piecewise-linear nodes");
+    v("control_nodes", control_nodes, "-", "control nodes per control (controls: nodes)",
+      {.min = 2, .max = 1e6});
+    if (scheme == CollocationScheme::HermiteSimpson)
+      v("interpolate_control_midpoints", interpolate_control_midpoints, "-",
+        "constrain midpoint controls to u_m = (u_k + u_k+1) / 2");
+  }
+  bool operator==(const CollocationOptions&) const = default;
 };
 
 class DirectCollocation final : public Transcription {

@@ -70,8 +70,12 @@
 
 namespace dynopt {
 
+/// The options of a shooting transcription, and the keys of `transcription: { type:
+/// single_shooting | multiple_shooting, ... }` in a task file (`visit`,
+/// engine/config/config_io.hpp). `intervals` is not visited here: single shooting has one,
+/// and multiple shooting's registered config adds the key (engine/components/transcriptions.hpp).
 struct ShootingOptions {
-  int intervals = 1;       ///< shooting intervals; 1 = single shooting
+  int intervals = 1;       ///< shooting intervals K; 1 = single shooting
   int control_nodes = 16;  ///< piecewise-linear nodes per control (>= 2)
   double rtol = 1e-8;      ///< CVODES relative tolerance
   double atol = 1e-10;     ///< CVODES absolute tolerance (state units)
@@ -87,6 +91,30 @@ struct ShootingOptions {
   /// threads integrating the shooting intervals in parallel (each with its own CVODES memory
   /// and plant workspaces; results are identical for any count; capped at `intervals`)
   int threads = 1;
+
+  template <class V>
+  void visit(V& v) {
+    v("control_nodes", control_nodes, "-", "piecewise-linear nodes per control",
+      {.min = 2, .max = 1e5});
+    v("rtol", rtol, "-", "CVODES relative tolerance", {.min = 0.0, .min_exclusive = true});
+    v("atol", atol, "state units", "CVODES absolute tolerance",
+      {.min = 0.0, .min_exclusive = true});
+    v("path_points_per_interval", path_points_per_interval, "-",
+      "points per shooting interval where path constraints are imposed", {.min = 1, .max = 1e4});
+    v("sensitivity_error_control", sensitivity_error_control, "-",
+      "sensitivities take part in CVODES's local error test (false: the states alone choose "
+      "the steps; often several times faster, derivatives slightly less accurate)");
+    v("staggered_corrector", staggered_corrector, "-",
+      "CVODES staggered sensitivity corrector (false: simultaneous)");
+    v("restart_at_nodes", restart_at_nodes, "-",
+      "re-initialise CVODES at every control node, where the controls have a kink (false: "
+      "only stop there and keep the BDF history)");
+    v("threads", threads, "-",
+      "threads that integrate the shooting intervals in parallel (results do not depend on "
+      "it; in a sweep with jobs > 1 keep 1: the processes already share the cores)",
+      {.min = 1, .max = 256});
+  }
+  bool operator==(const ShootingOptions&) const = default;
 };
 
 /// Counters of a shooting transcription (for benchmarks and reports).

@@ -16,10 +16,7 @@ std::string join(const std::vector<std::string>& v) {
 }  // namespace
 
 void IncisorOpeningConfig::validate(const ConfigChecker& c) const {
-  if (mode != "open" && mode != "closed")
-    c.fail("mode", "expected open or closed, got '" + mode + "'" +
-                       didYouMean(mode, {"open", "closed"}));
-  if (c.given("amplitude") && mode == "closed")
+  if (c.given("amplitude") && mode == OpeningMode::Closed)
     c.fail("amplitude", "'amplitude' applies to mode open only");
   if (closed_height && !std::isfinite(*closed_height))
     c.fail("closed_height", "must be a finite height (m)");
@@ -54,10 +51,10 @@ PointConstraint buildIncisorOpening(const IncisorOpeningConfig& c, const GoalCon
   }
   const double yc = c.closed_height ? *c.closed_height : outputAtDefaultPose(plant, out);
   PointConstraint pc;
-  pc.name = c.name.empty() ? "incisor_" + c.mode + "@" + formatNumber(c.at) : c.name;
+  pc.name = c.name.empty() ? "incisor_" + std::string(enumName(c.mode)) + "@" + formatNumber(c.at) : c.name;
   pc.tau = c.at;
   pc.fn = plant.outputs({out});
-  if (c.mode == "open") {
+  if (c.mode == OpeningMode::Open) {
     pc.lower = {-kInf};
     pc.upper = {yc - c.clearance - c.amplitude};
   } else {

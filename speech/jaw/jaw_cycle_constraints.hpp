@@ -32,10 +32,25 @@ struct GoalContext;
 
 namespace dynopt::speech {
 
+/// Which side of the opening an `incisor_opening` constraint bounds.
+enum class OpeningMode { Closed, Open };
+
+}  // namespace dynopt::speech
+
+namespace dynopt {
+template <>
+struct EnumNames<speech::OpeningMode> {
+  static constexpr std::array<std::pair<speech::OpeningMode, std::string_view>, 2> names{
+      {{speech::OpeningMode::Closed, "closed"}, {speech::OpeningMode::Open, "open"}}};
+};
+}  // namespace dynopt
+
+namespace dynopt::speech {
+
 struct IncisorOpeningConfig {
   std::string name;
   std::string marker = "lower_incisor";
-  std::string mode = "open";
+  OpeningMode mode = OpeningMode::Open;
   double at = 0.5;
   double amplitude = 0.010;
   double clearance = 0.0015;

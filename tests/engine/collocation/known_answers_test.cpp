@@ -106,8 +106,8 @@ TEST(Goddard, CollocationReachesCopsOptimum) {
       o.tolerance = h == HessianMode::Exact ? 1e-8 : 1e-6;
       o.bound_relax_factor = 1e-8;
       if (h == HessianMode::LimitedMemory) {
-        o.mu_strategy = "monotone";
-        o.extra["limited_memory_update_type"] = "sr1";
+        o.mu_strategy = MuStrategy::Monotone;
+        o.extra.items.emplace_back("limited_memory_update_type", "sr1");
         o.max_iterations = 500;
       }
       const auto r = IpoptSolver(o).solve(dc.nlp());
