@@ -57,11 +57,15 @@ Quantity single(const Plant& plant, const std::string& name, bool outputs, bool 
   return q.front();
 }
 
-std::string checkBoundsText(double lo, double hi) {
-  return "[" + formatNumber(lo) + ", " + formatNumber(hi) + "]";
-}
-
 }  // namespace
+
+void validateBounds(const ConfigChecker& c, double lower, double upper) {
+  if (lower > upper)
+    c.fail("upper", "empty bounds [" + formatNumber(lower) + ", " + formatNumber(upper) +
+                        "]: lower exceeds upper");
+  if (std::isinf(lower) && std::isinf(upper) && lower < 0 && upper > 0)
+    c.fail("lower", "give a finite lower and/or upper bound");
+}
 
 // ---------------------------------------------------------------------------------------------
 
@@ -204,27 +208,13 @@ CostTerm buildPlantOutputCost(const PlantOutputCostConfig& c, const GoalContext&
                            ? "this plant offers no outputs"
                            : "plant has no output '" + c.output + "'" + didYouMean(c.output, outs));
   CostTerm t;
-  PointFunctionPtr f = plant.outputs({c.output});
-  if (c.at == OutputAt::Integral) {
-    t.kind = CostKind::Integral;
-    t.fn = f;
-  } else {
-    t.kind = CostKind::Endpoint;
-    t.fn = atEndpoint(f, plant.endpointLayout(),
-                      c.at == OutputAt::Initial ? EndpointSide::Initial : EndpointSide::Final);
-  }
+  t.kind = CostKind::Integral;
+  t.fn = plant.outputs({c.output});
   return withCommon(std::move(t), c, ctx);
 }
 
 // ---------------------------------------------------------------------------------------------
 // Path constraints
-
-void PathBoundsConfig::validate(const ConfigChecker& c) const {
-  if (lower > upper)
-    c.fail("upper", "empty bounds " + checkBoundsText(lower, upper) + ": lower exceeds upper");
-  if (std::isinf(lower) && std::isinf(upper) && lower < 0 && upper > 0)
-    c.fail("lower", "give a finite lower and/or upper bound");
-}
 
 PathConstraint buildPathBounds(const PathBoundsConfig& c, const GoalContext& ctx) {
   const Plant& plant = *ctx.plant;
@@ -288,13 +278,6 @@ EndpointConstraint buildPeriodic(const PeriodicConfig& c, const GoalContext& ctx
   return ec;
 }
 
-void EndpointBoundsConfig::validate(const ConfigChecker& c) const {
-  if (lower > upper)
-    c.fail("upper", "empty bounds " + checkBoundsText(lower, upper) + ": lower exceeds upper");
-  if (std::isinf(lower) && std::isinf(upper) && lower < 0 && upper > 0)
-    c.fail("lower", "give a finite lower and/or upper bound");
-}
-
 EndpointConstraint buildEndpointBounds(const EndpointBoundsConfig& c, const GoalContext& ctx) {
   const Plant& plant = *ctx.plant;
   const Quantity q = single(plant, c.variable, true, true, ctx, "variable");
@@ -309,38 +292,13 @@ EndpointConstraint buildEndpointBounds(const EndpointBoundsConfig& c, const Goal
 // ---------------------------------------------------------------------------------------------
 // Point constraints
 
-void PointBoundsConfig::validate(const ConfigChecker& c) const {
-  if (variable.empty() == output.empty())
-    c.fail(variable.empty() ? "variable" : "output",
-           variable.empty() ? "name the constrained quantity with 'variable' or 'output'"
-                            : "give either 'variable' or 'output', not both");
-  if (lower > upper)
-    c.fail("upper", "empty bounds " + checkBoundsText(lower, upper) + ": lower exceeds upper");
-  if (std::isinf(lower) && std::isinf(upper) && lower < 0 && upper > 0)
-    c.fail("lower", "give a finite lower and/or upper bound");
-}
-
 PointConstraint buildPointBounds(const PointBoundsConfig& c, const GoalContext& ctx) {
   const Plant& plant = *ctx.plant;
-  std::vector<Quantity> q;
-  std::string label;
-  if (!c.output.empty()) {
-    const auto outs = plant.outputNames();
-    const int i = indexOf(outs, c.output);
-    if (i < 0)
-      ctx.fail("output", outs.empty() ? "this plant offers no outputs"
-                                      : "plant has no output '" + c.output + "'" +
-                                            didYouMean(c.output, outs));
-    q.push_back({QuantityKind::Output, i, c.output});
-    label = c.output;
-  } else {
-    q = matchQuantities(plant, c.variable, true, false);
-    requireMatch(q, c.variable, quantityNames(plant, true, false), "state, control or output",
-                 ctx, "variable");
-    label = c.variable;
-  }
+  const auto q = matchQuantities(plant, c.variable, true, false);
+  requireMatch(q, c.variable, quantityNames(plant, true, false), "state, control or output", ctx,
+               "variable");
   PointConstraint pc;
-  pc.name = c.name.empty() ? "point_bounds:" + label + "@" + formatNumber(c.at) : c.name;
+  pc.name = c.name.empty() ? "point_bounds:" + c.variable + "@" + formatNumber(c.at) : c.name;
   pc.tau = c.at;
   pc.fn = quantityFunction(plant, q, pc.name);
   pc.lower.assign(q.size(), c.lower);
@@ -364,7 +322,8 @@ void registerGoals(RegistrySet& reg) {
                                     "integral of the sum of squares of named states, controls "
                                     "and plant outputs",
                                     buildIntegralOfSquare);
-  costs.add<PlantOutputCostConfig>("plant_output", "a named plant output, integrated or at t0 / tf",
+  costs.add<PlantOutputCostConfig>("plant_output",
+                                   "integral of a named plant output over the motion",
                                    buildPlantOutputCost);
 
   auto& path = pathConstraintRegistry(reg);

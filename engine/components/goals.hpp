@@ -11,7 +11,8 @@
 ///  - `final_time`: \f$t_f\f$.
 ///  - `endpoint_value`: a state, control, parameter or output at t0 or tf.
 ///  - `integral_of_square`: \f$\int \sum_i q_i^2\,dt\f$ over named states, controls, outputs.
-///  - `plant_output`: a named plant output, integrated or at t0 / tf.
+///  - `plant_output`: a named plant output integrated over the motion (its value at t0 or tf:
+///    `endpoint_value`).
 /// Path constraints: `bounds` (lower <= q <= upper at every mesh point).
 /// Endpoint constraints: `periodic` (x_to(tf) = sign x_from(t0) + offset), `endpoint_value`.
 /// Point constraints: `bounds` (lower <= q <= upper at one normalised time tau = `at`, e.g. the
@@ -26,16 +27,6 @@
 namespace dynopt {
 
 class RegistrySet;
-
-/// Where `plant_output` is evaluated.
-enum class OutputAt { Integral, Initial, Final };
-template <>
-struct EnumNames<OutputAt> {
-  static constexpr std::array<std::pair<OutputAt, std::string_view>, 3> names{
-      {{OutputAt::Integral, "integral"},
-       {OutputAt::Initial, "initial"},
-       {OutputAt::Final, "final"}}};
-};
 
 // ------------------------------------------------------------------------------------------
 // Name resolution
@@ -55,6 +46,9 @@ std::vector<std::string> quantityNames(const Plant& plant, bool outputs, bool pa
 /// states/controls/parameters, followed by the outputs).
 PointFunctionPtr quantityFunction(const Plant& plant, const std::vector<Quantity>& q,
                                   const std::string& name);
+
+/// The check shared by the bounds constraints: lower <= upper, and not both infinite.
+void validateBounds(const ConfigChecker& c, double lower, double upper);
 
 // ------------------------------------------------------------------------------------------
 // Costs
@@ -139,14 +133,18 @@ struct IntegralOfSquareConfig : CostCommon {
   bool operator==(const IntegralOfSquareConfig&) const = default;
 };
 
+/// The integral of one plant output over the motion (its value at t0 or tf is an
+/// `endpoint_value` cost).
 struct PlantOutputCostConfig : CostCommon {
   std::string output;
-  OutputAt at = OutputAt::Integral;
   template <class V>
   void visit(V& v) {
+    retiredKey(v, "at",
+               "plant_output is the integral of the output over the motion; for its value at "
+               "t0 or tf use {type: endpoint_value, variable: NAME, at: initial | final}");
     visitCommon(v);
-    v("output", output, "-", "name of a plant output (Plant::outputNames)", {.required = true});
-    v("at", at, "-", "integral over the motion, or the value at the initial/final time");
+    v("output", output, "-", "name of a plant output (Plant::outputNames), integrated over the "
+      "motion", {.required = true});
   }
   void validate(const ConfigChecker& c) const { validateCommon(c); }
   bool operator==(const PlantOutputCostConfig&) const = default;
@@ -174,7 +172,7 @@ struct PathBoundsConfig {
     v("lower", lower, "SI", "lower bound at every mesh point (-.inf = none)");
     v("upper", upper, "SI", "upper bound at every mesh point (.inf = none)");
   }
-  void validate(const ConfigChecker& c) const;
+  void validate(const ConfigChecker& c) const { validateBounds(c, lower, upper); }
   bool operator==(const PathBoundsConfig&) const = default;
 };
 PathConstraint buildPathBounds(const PathBoundsConfig& c, const GoalContext& ctx);
@@ -229,7 +227,7 @@ struct EndpointBoundsConfig {
     v("lower", lower, "SI", "lower bound (-.inf = none)");
     v("upper", upper, "SI", "upper bound (.inf = none); lower = upper for an equality");
   }
-  void validate(const ConfigChecker& c) const;
+  void validate(const ConfigChecker& c) const { validateBounds(c, lower, upper); }
   bool operator==(const EndpointBoundsConfig&) const = default;
 };
 
@@ -239,20 +237,20 @@ EndpointConstraint buildEndpointBounds(const EndpointBoundsConfig& c, const Goal
 // ------------------------------------------------------------------------------------------
 // Point constraints
 
-/// `problem.point_constraints: [{type: bounds, variable|output: NAME, at: TAU, lower, upper}]`.
+/// `problem.point_constraints: [{type: bounds, variable: NAME, at: TAU, lower, upper}]`.
 struct PointBoundsConfig {
   std::string name;
   std::string variable;
-  std::string output;
   double at = 0.5;
   double lower = -kInf;
   double upper = kInf;
   template <class V>
   void visit(V& v) {
-    v("name", name, "-", "label (empty = point_bounds:<variable or output>@<at>)");
-    v("variable", variable, "-",
-      "state, control or plant output name (a glob bounds every match); give this or 'output'");
-    v("output", output, "-", "name of a plant output (Plant::outputNames); give this or 'variable'");
+    retiredKey(v, "output", "name the plant output with 'variable' (it names states, controls "
+               "and plant outputs)");
+    v("name", name, "-", "label (empty = point_bounds:<variable>@<at>)");
+    v("variable", variable, "-", "state, control or plant output name (a glob bounds every match)",
+      {.required = true});
     v("at", at, "-",
       "normalised time tau in [0, 1] of the instant t = t0 + tau (tf - t0) (collocation: must "
       "be a grid point, e.g. 0.5 with an even number of intervals)",
@@ -261,7 +259,7 @@ struct PointBoundsConfig {
     v("upper", upper, "SI", "upper bound at that instant (.inf = none); lower = upper for an "
       "equality");
   }
-  void validate(const ConfigChecker& c) const;
+  void validate(const ConfigChecker& c) const { validateBounds(c, lower, upper); }
   bool operator==(const PointBoundsConfig&) const = default;
 };
 PointConstraint buildPointBounds(const PointBoundsConfig& c, const GoalContext& ctx);

@@ -50,6 +50,26 @@ auto located(const SourceMap& marks, const std::string& path, F&& f) {
   }
 }
 
+/// Builds the goals of `problem.<key>` (costs or constraints) in order, names the unnamed
+/// ones after their type, makes the names unique and hands each to `add`.
+template <class Product, class Add>
+void buildGoals(const RegistrySet& reg, const std::vector<Component<Product, GoalContext>>& list,
+                const std::string& key, GoalContext& g, Add add) {
+  std::vector<Product> built;
+  std::vector<std::string> names;
+  for (size_t i = 0; i < list.size(); ++i) {
+    g.path = indexPath("problem." + key, i);
+    built.push_back(reg.get<Product, GoalContext>().build(list[i], g, g.marks, g.path));
+    if (built.back().name.empty()) built.back().name = list[i].type;
+    names.push_back(built.back().name);
+  }
+  uniquify(names);
+  for (size_t i = 0; i < built.size(); ++i) {
+    built[i].name = names[i];
+    add(std::move(built[i]));
+  }
+}
+
 }  // namespace
 
 Study::Study(const LoadedTask& task, const RegistrySet& reg, LogSink log)
@@ -98,59 +118,13 @@ void Study::buildProblem(const RegistrySet& reg) {
   GoalContext g;
   g.marks = &m;
   g.plant = plant_.get();
-  std::vector<CostTerm> costs;
-  for (size_t i = 0; i < c.problem.costs.size(); ++i) {
-    g.path = indexPath("problem.costs", i);
-    CostTerm t = reg.get<CostTerm, GoalContext>().build(c.problem.costs[i], g, &m, g.path);
-    if (t.name.empty()) t.name = c.problem.costs[i].type;
-    costs.push_back(std::move(t));
-  }
-  std::vector<std::string> names;
-  for (const auto& t : costs) names.push_back(t.name);
-  uniquify(names);
-  for (size_t i = 0; i < costs.size(); ++i) {
-    costs[i].name = names[i];
-    b.addCost(std::move(costs[i]));
-  }
-  std::vector<PathConstraint> paths;
-  for (size_t i = 0; i < c.problem.path_constraints.size(); ++i) {
-    g.path = indexPath("problem.path_constraints", i);
-    paths.push_back(
-        reg.get<PathConstraint, GoalContext>().build(c.problem.path_constraints[i], g, &m, g.path));
-  }
-  names.clear();
-  for (const auto& p : paths) names.push_back(p.name);
-  uniquify(names);
-  for (size_t i = 0; i < paths.size(); ++i) {
-    paths[i].name = names[i];
-    b.addPathConstraint(std::move(paths[i]));
-  }
-  std::vector<EndpointConstraint> ends;
-  for (size_t i = 0; i < c.problem.endpoint_constraints.size(); ++i) {
-    g.path = indexPath("problem.endpoint_constraints", i);
-    ends.push_back(reg.get<EndpointConstraint, GoalContext>().build(
-        c.problem.endpoint_constraints[i], g, &m, g.path));
-  }
-  names.clear();
-  for (const auto& e : ends) names.push_back(e.name);
-  uniquify(names);
-  for (size_t i = 0; i < ends.size(); ++i) {
-    ends[i].name = names[i];
-    b.addEndpointConstraint(std::move(ends[i]));
-  }
-  std::vector<PointConstraint> points;
-  for (size_t i = 0; i < c.problem.point_constraints.size(); ++i) {
-    g.path = indexPath("problem.point_constraints", i);
-    points.push_back(reg.get<PointConstraint, GoalContext>().build(
-        c.problem.point_constraints[i], g, &m, g.path));
-  }
-  names.clear();
-  for (const auto& p : points) names.push_back(p.name);
-  uniquify(names);
-  for (size_t i = 0; i < points.size(); ++i) {
-    points[i].name = names[i];
-    b.addPointConstraint(std::move(points[i]));
-  }
+  buildGoals(reg, c.problem.costs, "costs", g, [&](CostTerm t) { b.addCost(std::move(t)); });
+  buildGoals(reg, c.problem.path_constraints, "path_constraints", g,
+             [&](PathConstraint p) { b.addPathConstraint(std::move(p)); });
+  buildGoals(reg, c.problem.endpoint_constraints, "endpoint_constraints", g,
+             [&](EndpointConstraint e) { b.addEndpointConstraint(std::move(e)); });
+  buildGoals(reg, c.problem.point_constraints, "point_constraints", g,
+             [&](PointConstraint p) { b.addPointConstraint(std::move(p)); });
   problem_ = located(m, "problem", [&] { return b.build(); });
 
   // solver options first: the transcription needs to know the Hessian mode
@@ -282,12 +256,8 @@ std::string Study::describe() const {
   }
   os << "costs (" << problem_.costs.size() << "):\n";
   for (const auto& k : problem_.costs) {
-    os << "  " << k.name << ": " << (k.kind == CostKind::Integral ? "integral" : "endpoint")
-       << ", weight " << formatNumber(k.weight) << ", normalise "
-       << (k.normalise == Normalisation::None       ? "none"
-           : k.normalise == Normalisation::Duration ? "duration"
-                                                    : "displacement")
-       << "\n";
+    os << "  " << k.name << ": " << enumName(k.kind) << ", weight " << formatNumber(k.weight)
+       << ", normalise " << enumName(k.normalise) << "\n";
   }
   os << "path constraints (" << problem_.path_constraints.size() << "):\n";
   for (const auto& p : problem_.path_constraints)
@@ -305,8 +275,7 @@ std::string Study::describe() const {
   os << "transcription: " << transcription_->layoutSummary();
   const std::string ls = transcription_->layoutSummary();
   if (ls.empty() || ls.back() != '\n') os << "\n";
-  os << "solver: ipopt, hessian "
-     << (ipopt_.hessian == HessianMode::Exact ? "exact" : "limited_memory") << ", tolerance "
+  os << "solver: ipopt, hessian " << enumName(ipopt_.hessian) << ", tolerance "
      << formatNumber(ipopt_.tolerance) << ", max_iterations " << ipopt_.max_iterations << "\n";
   const ProblemSize s = size();
   os << "NLP: " << s.variables << " variables, " << s.constraints << " constraints, "
@@ -336,8 +305,7 @@ Solution Study::solve() {
   const ProblemSize sz = size();
   log("dynopt: solving '" + task_.config.name + "': " + std::to_string(sz.variables) +
       " variables, " + std::to_string(sz.constraints) + " constraints, " +
-      task_.config.transcription.type + ", hessian " +
-      (ipopt_.hessian == HessianMode::Exact ? "exact" : "limited_memory"));
+      task_.config.transcription.type + ", hessian " + std::string(enumName(ipopt_.hessian)));
   const NlpResult r = located(task_.marks, "solver", [&] { return solver.solve(nlp); });
 
   Solution s;
@@ -358,7 +326,7 @@ Solution Study::solve() {
   s.size = sz;
   s.plant = task_.config.plant.type;
   s.transcription = task_.config.transcription.type;
-  s.hessian = ipopt_.hessian == HessianMode::Exact ? "exact" : "limited_memory";
+  s.hessian = enumName(ipopt_.hessian);
   s.task_file = task_.file.string();
   s.trajectory = transcription_->unpack(r.z.data());
   s.log = r.log;

@@ -100,17 +100,18 @@ TEST_F(PointConstraintTest, ErrorsPointAtTheirKey) {
                 .find("problem.point_constraints[0].variable: no state, control or output "
                       "matches 'xx' (did you mean 'x'?)"),
             std::string::npos);
-  EXPECT_NE(error({"problem.point_constraints=[{type: bounds, output: powr, upper: 1}]"})
-                .find("problem.point_constraints[0].output: plant has no output 'powr' (did you "
-                      "mean 'power'?)"),
+  EXPECT_NE(error({"problem.point_constraints=[{type: bounds, variable: powr, upper: 1}]"})
+                .find("problem.point_constraints[0].variable: no state, control or output "
+                      "matches 'powr' (did you mean 'power'?)"),
             std::string::npos);
-  EXPECT_NE(error({"problem.point_constraints=[{type: bounds, variable: x, output: power, "
-                   "upper: 1}]"})
-                .find("problem.point_constraints[0].output: give either 'variable' or 'output', "
-                      "not both"),
-            std::string::npos);
+  // the retired spelling `output: NAME` fails at its key and says how to write it now
+  EXPECT_NE(error({"problem.point_constraints=[{type: bounds, output: power, upper: 1}]"})
+                .find(":1:43: problem.point_constraints[0].output: 'output' is no longer a key "
+                      "here: name the plant output with 'variable'"),
+            std::string::npos)
+      << error({"problem.point_constraints=[{type: bounds, output: power, upper: 1}]"});
   EXPECT_NE(error({"problem.point_constraints=[{type: bounds, upper: 1}]"})
-                .find("problem.point_constraints[0].variable: name the constrained quantity"),
+                .find("problem.point_constraints[0].variable: missing required key 'variable'"),
             std::string::npos)
       << error({"problem.point_constraints=[{type: bounds, upper: 1}]"});
   EXPECT_NE(error({"problem.point_constraints=[{type: bounds, variable: x, at: 1.5, upper: 1}]"})
@@ -152,7 +153,7 @@ TEST_F(PointConstraintTest, CollocationKnownAnswer) {
   }
   // an inequality on a plant output: kinetic energy at mid-motion <= 0.5 (v <= 1, the free
   // optimum has v(1/2) = 1.5)
-  const Solution s = solve({"problem.point_constraints=[{type: bounds, output: kinetic_energy, "
+  const Solution s = solve({"problem.point_constraints=[{type: bounds, variable: kinetic_energy, "
                             "at: 0.5, upper: 0.5}]"});
   ASSERT_TRUE(s.converged);
   EXPECT_GT(s.objective, 12.0 + 1.0);

@@ -201,10 +201,17 @@ TEST_F(StudyTest, PlantOutputCostIntegratesPower) {
   EXPECT_EQ(s.cost_terms[1].first, "plant_output");
   EXPECT_NEAR(s.cost_terms[1].second, 0.0, 1e-5);
   EXPECT_NEAR(s.objective, 12.0, 1e-5);
-  // as an endpoint value: kinetic energy at the end is 0, at t0 also 0
-  const Solution e = solve(kDi, {"problem.costs[1]={type: plant_output, output: kinetic_energy, "
-                                 "at: final}"});
+  // an output's value at t0 or tf is an endpoint_value (kinetic energy at rest: 0); the retired
+  // `at` of plant_output says so at its key
+  const Solution e = solve(kDi, {"problem.costs[1]={type: endpoint_value, variable: "
+                                 "kinetic_energy, at: final}"});
   EXPECT_NEAR(e.cost_terms[1].second, 0.0, 1e-12);
+  EXPECT_NE(buildError(kDi, {"problem.costs[1]={type: plant_output, output: kinetic_energy, "
+                             "at: final}"})
+                .find("problem.costs[1].at: 'at' is no longer a key here: plant_output is the "
+                      "integral of the output over the motion; for its value at t0 or tf use "
+                      "{type: endpoint_value"),
+            std::string::npos);
 }
 
 TEST_F(StudyTest, GuessFromAResultFolderAndAFile) {

@@ -236,7 +236,7 @@ TEST_F(MusculoskeletalTask, TaskFileBuildsThePlantRelativeToItself) {
                                           "  reserve_optimal_force: 50\n"
                                           "  min_excitation: 0.01\n",
                                      "  point_constraints:\n"
-                                     "    - { type: bounds, output: com/y, at: 0.5, lower: 0.8 }\n"),
+                                     "    - { type: bounds, variable: com/y, at: 0.5, lower: 0.8 }\n"),
                             d.path / "task.yaml");
   Study s(t, reg, [](const std::string&) {});
   EXPECT_EQ(s.plant().numControls(), 18 + 3);  // excitations + pelvis_tilt, _tx, _ty reserves
