@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/function/nlp.hpp"
 #include "engine/function/point_function.hpp"
-#include "engine/transcription/nlp.hpp"
 
 namespace dynopt {
 

@@ -18,7 +18,7 @@
 
 #include "engine/core/enum_names.hpp"
 #include "engine/core/named_list.hpp"
-#include "engine/transcription/nlp.hpp"
+#include "engine/function/nlp.hpp"
 
 namespace dynopt {
 

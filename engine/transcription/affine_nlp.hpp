@@ -20,8 +20,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "engine/function/nlp.hpp"
 #include "engine/function/point_function.hpp"
-#include "engine/transcription/nlp.hpp"
 
 namespace dynopt {
 

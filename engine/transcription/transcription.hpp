@@ -7,8 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "engine/function/nlp.hpp"
 #include "engine/io/trajectory.hpp"
-#include "engine/transcription/nlp.hpp"
 
 namespace dynopt {
 

@@ -6,7 +6,7 @@
 
 #include "bodies/skeleton/skeleton_algorithms.hpp"
 #include "engine/core/error.hpp"
-#include "engine/transcription/nlp.hpp"
+#include "engine/function/nlp.hpp"
 
 namespace dynopt::tasks {
 

@@ -1,4 +1,4 @@
-#include "engine/transcription/nlp.hpp"
+#include "engine/function/nlp.hpp"
 
 namespace dynopt {
 
