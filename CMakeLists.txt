@@ -26,10 +26,37 @@ endif()
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers)
 
-# Every sub-folder of engine/, bodies/, tasks/ and speech/ that holds .cpp files becomes a static
-# library dynopt_<module>_<sub>; dynopt_all links them all as one group (static libraries may
-# reference each other). Tests in tests/<module>/<sub>/ become the executable <module>_<sub>_tests.
-set(DYNOPT_ALL_LIBS "")
+# --- libraries --------------------------------------------------------------------------------
+# Every sub-folder of engine/, bodies/, tasks/ and speech/ that holds .cpp files is a static
+# library dynopt_<module>_<sub>, and app/ (without main.cpp) is dynopt_app. Each library links
+# what it uses, listed below: the project's libraries it includes (PUBLIC, so they follow it),
+# then the packages its own sources use. Dependencies go one way, engine <- bodies <- tasks <-
+# speech <- app (inside the engine: core <- function <- ocp, integration, solver <- io <-
+# transcription <- config <- components, study), so no link group is needed.
+set(DYNOPT_DEPS_engine_core Eigen3::Eigen)
+set(DYNOPT_DEPS_engine_function dynopt_engine_core)
+set(DYNOPT_DEPS_engine_ocp dynopt_engine_function)
+set(DYNOPT_DEPS_engine_integration dynopt_engine_function PRIVATE SUNDIALS::cvodes)
+set(DYNOPT_DEPS_engine_solver dynopt_engine_function PRIVATE PkgConfig::IPOPT)
+set(DYNOPT_DEPS_engine_io dynopt_engine_function dynopt_engine_solver)
+set(DYNOPT_DEPS_engine_transcription dynopt_engine_ocp dynopt_engine_integration dynopt_engine_io)
+set(DYNOPT_DEPS_engine_config dynopt_engine_ocp dynopt_engine_solver dynopt_engine_transcription
+  PRIVATE yaml-cpp)
+set(DYNOPT_DEPS_engine_components dynopt_engine_config PRIVATE PkgConfig::IPOPT)
+set(DYNOPT_DEPS_engine_study dynopt_engine_config dynopt_engine_io)
+set(DYNOPT_DEPS_engine_sweep dynopt_engine_core PRIVATE yaml-cpp)
+set(DYNOPT_DEPS_bodies_skeleton dynopt_engine_core)
+set(DYNOPT_DEPS_bodies_muscle dynopt_engine_core)
+set(DYNOPT_DEPS_bodies_paths dynopt_bodies_skeleton)
+set(DYNOPT_DEPS_bodies_contact dynopt_bodies_muscle)
+set(DYNOPT_DEPS_bodies_metabolics dynopt_bodies_muscle)
+set(DYNOPT_DEPS_bodies_models dynopt_bodies_contact dynopt_bodies_metabolics dynopt_bodies_paths
+  dynopt_engine_config dynopt_engine_ocp PRIVATE PkgConfig::TINYXML2)
+set(DYNOPT_DEPS_tasks_examples dynopt_engine_config)
+set(DYNOPT_DEPS_tasks_musculoskeletal dynopt_bodies_models dynopt_engine_config
+  dynopt_engine_integration dynopt_engine_io dynopt_engine_solver)
+set(DYNOPT_DEPS_speech_jaw dynopt_tasks_musculoskeletal PRIVATE yaml-cpp)
+
 foreach(module engine bodies tasks speech)
   file(GLOB _subs LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/${module}/*)
   foreach(_dir ${_subs})
@@ -38,24 +65,26 @@ foreach(module engine bodies tasks speech)
       file(GLOB_RECURSE _src CONFIGURE_DEPENDS ${_dir}/*.cpp)
       if(_src)
         set(_lib dynopt_${module}_${_sub})
+        if(NOT DEFINED DYNOPT_DEPS_${module}_${_sub})
+          message(FATAL_ERROR "${module}/${_sub}/ has sources but no link list: add "
+            "DYNOPT_DEPS_${module}_${_sub} (the libraries and packages it uses) to CMakeLists.txt")
+        endif()
         add_library(${_lib} STATIC ${_src})
         target_include_directories(${_lib} PUBLIC ${PROJECT_SOURCE_DIR})
-        target_link_libraries(${_lib} PUBLIC Eigen3::Eigen yaml-cpp SUNDIALS::cvodes PkgConfig::IPOPT
-          PkgConfig::TINYXML2)
-        if(DYNOPT_WITH_BULLET)
-          target_link_libraries(${_lib} PUBLIC PkgConfig::BULLET)
-          target_compile_definitions(${_lib} PUBLIC DYNOPT_WITH_BULLET=1)
-        endif()
-        if(_lib STREQUAL "dynopt_engine_sweep" AND MPI_CXX_FOUND)
-          target_link_libraries(${_lib} PUBLIC MPI::MPI_CXX)
-          target_compile_definitions(${_lib} PRIVATE DYNOPT_WITH_MPI=1)
-        endif()
-        list(APPEND DYNOPT_ALL_LIBS ${_lib})
+        target_link_libraries(${_lib} PUBLIC ${DYNOPT_DEPS_${module}_${_sub}})
         list(APPEND DYNOPT_${module}_LIBS ${_lib})
       endif()
     endif()
   endforeach()
 endforeach()
+if(DYNOPT_WITH_BULLET)
+  target_link_libraries(dynopt_bodies_skeleton PRIVATE PkgConfig::BULLET)
+  target_compile_definitions(dynopt_bodies_skeleton PUBLIC DYNOPT_WITH_BULLET=1)
+endif()
+if(MPI_CXX_FOUND)
+  target_link_libraries(dynopt_engine_sweep PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(dynopt_engine_sweep PRIVATE DYNOPT_WITH_MPI=1)
+endif()
 # The numeric kernels of the plant's dynamics are compiled with -O3 in Release builds: at -O2
 # GCC leaves Eigen's small fixed-size expressions (3-vectors, cross products, AutoDiff
 # derivative vectors) as out-of-line calls (bench_fullbody_plant: skeleton forward dynamics
@@ -71,56 +100,68 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
     set_source_files_properties(${PROJECT_SOURCE_DIR}/${_f} PROPERTIES COMPILE_OPTIONS "-O3")
   endforeach()
 endif()
-if(NOT DYNOPT_ALL_LIBS)
-  message(FATAL_ERROR "no sources found")
-endif()
-add_library(dynopt_all INTERFACE)
-target_include_directories(dynopt_all INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(dynopt_all INTERFACE "$<LINK_GROUP:RESCAN,${DYNOPT_ALL_LIBS}>"
-  Eigen3::Eigen yaml-cpp SUNDIALS::cvodes PkgConfig::IPOPT)
-if(DYNOPT_WITH_BULLET)
-  target_link_libraries(dynopt_all INTERFACE PkgConfig::BULLET)
-endif()
 
 # --- command-line tool ------------------------------------------------------------------------
+# app/: one file per subcommand and the registration of every module (dynopt_app), and main.cpp.
+file(GLOB _app_src CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/app/*.cpp)
+list(REMOVE_ITEM _app_src ${PROJECT_SOURCE_DIR}/app/main.cpp)
+add_library(dynopt_app STATIC ${_app_src})
+target_include_directories(dynopt_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dynopt_app PUBLIC dynopt_engine_components dynopt_engine_study
+  dynopt_engine_sweep dynopt_tasks_examples dynopt_speech_jaw)
 add_executable(dynopt ${PROJECT_SOURCE_DIR}/app/main.cpp)
-target_link_libraries(dynopt PRIVATE dynopt_all)
+target_link_libraries(dynopt PRIVATE dynopt_app)
+
+# --- test support -------------------------------------------------------------------------------
+# tests/support/: code shared by tests and benchmarks only (synthetic skeletons); headers there
+# that need no library (the known-answer problems) are used directly.
+file(GLOB _support_src CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/support/*.cpp)
+if(_support_src AND (DYNOPT_BUILD_TESTS OR DYNOPT_BUILD_BENCHMARKS))
+  add_library(dynopt_test_support STATIC ${_support_src})
+  target_include_directories(dynopt_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(dynopt_test_support PUBLIC dynopt_bodies_skeleton)
+endif()
 
 if(DYNOPT_BUILD_TESTS)
   enable_testing()
   find_package(GTest 1.12 REQUIRED CONFIG)
   include(GoogleTest)
+  # Tests mirror the sources: tests/<module>/<sub>/*_test.cpp is the executable
+  # <module>_<sub>_tests, linked with the libraries of <module> (and, through their link lists,
+  # of the modules below). Engine tests also use the known-answer example plants
+  # (tasks/examples); tests/app/ links the application library and runs the built `dynopt`.
+  set(DYNOPT_TEST_LIBS_engine ${DYNOPT_engine_LIBS} dynopt_tasks_examples)
+  set(DYNOPT_TEST_LIBS_bodies ${DYNOPT_bodies_LIBS} dynopt_test_support)
+  set(DYNOPT_TEST_LIBS_tasks ${DYNOPT_tasks_LIBS} ${DYNOPT_engine_LIBS})
+  set(DYNOPT_TEST_LIBS_speech ${DYNOPT_speech_LIBS} ${DYNOPT_engine_LIBS})
+  set(DYNOPT_TEST_LIBS_app dynopt_app)
+  # one executable from the *_test.cpp files of a folder; tests of tasks, speech and app run
+  # the built command-line tool too (DYNOPT_BINARY)
+  function(dynopt_add_tests _exe _dir _module)
+    file(GLOB _tests CONFIGURE_DEPENDS ${_dir}/*_test.cpp)
+    if(NOT _tests)
+      return()
+    endif()
+    add_executable(${_exe} ${_tests})
+    target_link_libraries(${_exe} PRIVATE ${ARGN} GTest::gtest_main GTest::gmock)
+    if(NOT _module STREQUAL "engine" AND NOT _module STREQUAL "bodies")
+      add_dependencies(${_exe} dynopt)
+    endif()
+    target_compile_definitions(${_exe} PRIVATE
+      DYNOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      DYNOPT_BINARY="$<TARGET_FILE:dynopt>")
+    gtest_discover_tests(${_exe} DISCOVERY_TIMEOUT 120)
+  endfunction()
   foreach(module engine bodies tasks speech)
     file(GLOB _tsubs LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/tests/${module}/*)
     foreach(_dir ${_tsubs})
       if(IS_DIRECTORY ${_dir})
         get_filename_component(_sub ${_dir} NAME)
-        file(GLOB_RECURSE _tests CONFIGURE_DEPENDS ${_dir}/*_test.cpp)
-        if(_tests)
-          set(_exe ${module}_${_sub}_tests)
-          add_executable(${_exe} ${_tests})
-          # engine tests link only the engine; bodies tests the engine and bodies; others all.
-          if(module STREQUAL "engine" AND NOT _sub STREQUAL "cli")
-            set(_libs ${DYNOPT_engine_LIBS} dynopt_tasks_examples)
-          elseif(module STREQUAL "bodies")
-            set(_libs ${DYNOPT_engine_LIBS} ${DYNOPT_bodies_LIBS})
-          else()
-            set(_libs ${DYNOPT_ALL_LIBS})
-            add_dependencies(${_exe} dynopt)
-          endif()
-          target_link_libraries(${_exe} PRIVATE "$<LINK_GROUP:RESCAN,${_libs}>"
-            Eigen3::Eigen yaml-cpp SUNDIALS::cvodes PkgConfig::IPOPT GTest::gtest_main GTest::gmock)
-          if(DYNOPT_WITH_BULLET)
-            target_link_libraries(${_exe} PRIVATE PkgConfig::BULLET)
-          endif()
-          target_compile_definitions(${_exe} PRIVATE
-            DYNOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-            DYNOPT_BINARY="$<TARGET_FILE:dynopt>")
-          gtest_discover_tests(${_exe} DISCOVERY_TIMEOUT 120)
-        endif()
+        dynopt_add_tests(${module}_${_sub}_tests ${_dir} ${module} ${DYNOPT_TEST_LIBS_${module}})
       endif()
     endforeach()
   endforeach()
+  dynopt_add_tests(app_tests ${PROJECT_SOURCE_DIR}/tests/app app ${DYNOPT_TEST_LIBS_app})
 endif()
 
 if(DYNOPT_BUILD_BENCHMARKS)
@@ -130,7 +171,7 @@ if(DYNOPT_BUILD_BENCHMARKS)
   foreach(_b ${_bench})
     get_filename_component(_bn ${_b} NAME_WE)
     add_executable(bench_${_bn} ${_b})
-    target_link_libraries(bench_${_bn} PRIVATE dynopt_all)
+    target_link_libraries(bench_${_bn} PRIVATE dynopt_app dynopt_test_support)
     add_dependencies(benchmarks bench_${_bn})
   endforeach()
 endif()

@@ -8,14 +8,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <iostream>
 #include <map>
 #include <set>
 
-#include "bodies/models/model_file.hpp"
-#include "bodies/models/model_paths.hpp"
-#include "bodies/models/model_summary.hpp"
-#include "engine/config/config_io.hpp"
+#include "bodies/models/fibre_types.hpp"
 #include "engine/core/error.hpp"
 #include "engine/core/names.hpp"
 
@@ -402,21 +398,6 @@ bool isMuscleType(const std::string& t) {
          t == "DeGrooteFregly2016Muscle";
 }
 
-GroundContactParameters huntCrossleyToGround(double k, double c, double radius, double mus,
-                                             double mud, double muv, double vt,
-                                             double ground_height) {
-  GroundContactParameters g;
-  g.exponent = 1.5;
-  g.stiffness = 4.0 / 3.0 * k / std::pow(2.0, 1.5) * std::sqrt(radius);
-  g.dissipation = 1.5 * c;
-  g.static_friction = mus;
-  g.dynamic_friction = mud;
-  g.viscous_friction = muv;
-  g.transition_velocity = vt;
-  g.radius = radius;
-  g.ground_height = ground_height;
-  return g;
-}
 
 const XMLElement* modelElement(const Ctx& c, tinyxml2::XMLDocument& doc) {
   if (doc.LoadFile(c.file.c_str()) != tinyxml2::XML_SUCCESS)
@@ -503,58 +484,20 @@ std::vector<ContactSpec> parseContacts(const Ctx& c, const XMLElement* model) {
 
 }  // namespace
 
-SlowTwitchEntry slowTwitchFraction(const std::string& muscle_name) {
-  std::string base = muscle_name;
-  if (base.size() > 2 && (base.ends_with("_r") || base.ends_with("_l")))
-    base = base.substr(0, base.size() - 2);
-  const std::string uj = "Johnson et al. 1973 via Uchida et al. 2016";
-  const std::string none = "estimate: no fibre-type data, 0.5";
-  static const std::map<std::string, SlowTwitchEntry> table = {
-      {"glut_med1", {0.55, uj}},
-      {"glut_med2", {0.55, uj}},
-      {"glut_med3", {0.55, uj}},
-      {"glut_max1", {0.55, uj}},
-      {"glut_max2", {0.55, uj}},
-      {"glut_max3", {0.55, uj}},
-      {"glut_max", {0.55, uj}},
-      {"bifemsh", {0.529, uj}},
-      {"rect_fem", {0.3865, uj}},
-      {"soleus", {0.803, uj}},
-      {"ercspn", {0.60, uj}},
-      {"intobl", {0.56, uj}},
-      {"extobl", {0.58, uj}},
-      {"tib_post", {0.60, "Uchida et al. 2016 (deep plantar flexors)"}},
-      // lumped actuators: unweighted mean of the muscles they stand for (estimates)
-      {"bifemlh", {0.4867, "estimate: mean of semimem 0.4925, semiten 0.425, bifemlh 0.5425 "
-                           "(Uchida et al. 2016) for the lumped hamstrings"}},
-      {"hamstrings", {0.4867, "estimate: mean of semimem 0.4925, semiten 0.425, bifemlh "
-                              "0.5425 (Uchida et al. 2016)"}},
-      {"add_mag2", {0.5173, "estimate: mean of add_mag 0.552, add_long 0.5, add_brev 0.5 "
-                            "(Uchida et al. 2016) for the lumped adductors"}},
-      {"vas_int", {0.5003, "estimate: mean of vas_med 0.503, vas_int 0.543, vas_lat 0.455 "
-                           "(Uchida et al. 2016) for the lumped vasti"}},
-      {"vasti", {0.5003, "estimate: mean of vas_med 0.503, vas_int 0.543, vas_lat 0.455 "
-                         "(Uchida et al. 2016)"}},
-      {"med_gas", {0.5365, "estimate: mean of med_gas 0.566, lat_gas 0.507 "
-                           "(Uchida et al. 2016) for both gastrocnemii"}},
-      {"gastroc", {0.5365, "estimate: mean of med_gas 0.566, lat_gas 0.507 "
-                           "(Uchida et al. 2016)"}},
-      {"tib_ant", {0.7375, "estimate: mean of tib_ant 0.70, ext_dig, ext_hal, per_tert 0.75 "
-                           "(Uchida et al. 2016) for the lumped dorsiflexors"}},
-      {"sar", {0.5, none}},
-      {"tfl", {0.5, none}},
-      {"pect", {0.5, none}},
-      {"grac", {0.5, none}},
-      {"iliacus", {0.5, none}},
-      {"psoas", {0.5, none}},
-      {"iliopsoas", {0.5, none}},
-      {"quad_fem", {0.5, none}},
-      {"gem", {0.5, none}},
-      {"peri", {0.5, none}},
-  };
-  auto it = table.find(base);
-  if (it != table.end()) return it->second;
-  return {0.5, none};
+GroundContactParameters huntCrossleyToGround(double k, double c, double radius, double mus,
+                                             double mud, double muv, double vt,
+                                             double ground_height) {
+  GroundContactParameters g;
+  g.exponent = 1.5;
+  g.stiffness = 4.0 / 3.0 * k / std::pow(2.0, 1.5) * std::sqrt(radius);
+  g.dissipation = 1.5 * c;
+  g.static_friction = mus;
+  g.dynamic_friction = mud;
+  g.viscous_friction = muv;
+  g.transition_velocity = vt;
+  g.radius = radius;
+  g.ground_height = ground_height;
+  return g;
 }
 
 OsimImportResult importOsimWithWarnings(const std::string& osim_path) {
@@ -662,225 +605,6 @@ std::vector<ContactSpec> contactsFromOsim(const std::string& osim_path) {
   tinyxml2::XMLDocument doc;
   const XMLElement* m = modelElement(c, doc);
   return parseContacts(c, m);
-}
-
-std::vector<ContactSpec> defaultFootContacts() {
-  struct P {
-    const char* name;
-    const char* body;
-    double x, y, z;
-  };
-  // right side (models.md section 3, OpenSim Jumper model); left: z negated
-  static const P right[] = {{"heel_lat", "calcn", 0.0, 0.0, 0.025},
-                            {"heel_med", "calcn", 0.0, 0.0, -0.035},
-                            {"toe_lat", "calcn", 0.1425, 0.0, 0.041},
-                            {"toe_med", "calcn", 0.185, 0.0, -0.0275},
-                            {"toe", "toes", 0.071, 0.002, 0.014}};
-  std::vector<ContactSpec> out;
-  const GroundContactParameters g =
-      huntCrossleyToGround(1e8, 0.5, 0.01, 0.9, 0.9, 0.6, 0.1, 0.0);
-  for (int side = 0; side < 2; ++side) {
-    const std::string s = side == 0 ? "r" : "l";
-    const double zs = side == 0 ? 1.0 : -1.0;
-    for (const P& p : right) {
-      ContactSpec cs;
-      cs.name = s + "_" + p.name;
-      cs.body = std::string(p.body) + "_" + s;
-      cs.location = Eigen::Vector3d(p.x, p.y, zs * p.z);
-      cs.parameters = g;
-      out.push_back(cs);
-    }
-  }
-  return out;
-}
-
-void addContacts(ModelDescription& model, const std::vector<ContactSpec>& contacts) {
-  std::vector<std::string> names;
-  for (const auto& b : model.bodies) names.push_back(b.body.name);
-  for (const ContactSpec& c : contacts) {
-    if (indexOf(names, c.body) < 0)
-      throw InputError("contact '" + c.name + "': the model has no body '" + c.body + "'" +
-                       didYouMean(c.body, names));
-    for (const ContactSpec& e : model.contacts)
-      if (e.name == c.name) throw InputError("contact '" + c.name + "' already exists");
-    model.contacts.push_back(c);
-  }
-}
-
-namespace {
-/// Adds narrowed path fitting ranges "GLOB=MIN,MAX" (rad, or deg when flagged) for every
-/// coordinate matching GLOB. \throws InputError on bad text or a glob matching nothing.
-void applyFitRanges(ModelDescription& d,
-                    const std::vector<std::pair<std::string, bool>>& ranges) {
-  const std::vector<std::string> names = d.buildSkeleton().coordinateNames();
-  for (const auto& [text, deg] : ranges) {
-    const auto eq = text.find('='), comma = text.find(',');
-    if (eq == std::string::npos || comma == std::string::npos || comma < eq)
-      throw InputError("--fit-range '" + text + "': expected GLOB=MIN,MAX");
-    const std::string glob = text.substr(0, eq);
-    char* end = nullptr;
-    const std::string a = text.substr(eq + 1, comma - eq - 1), b = text.substr(comma + 1);
-    const double lo = std::strtod(a.c_str(), &end);
-    if (end == a.c_str() || *end) throw InputError("--fit-range '" + text + "': bad MIN");
-    const double hi = std::strtod(b.c_str(), &end);
-    if (end == b.c_str() || *end) throw InputError("--fit-range '" + text + "': bad MAX");
-    if (!(hi > lo)) throw InputError("--fit-range '" + text + "': MIN must be below MAX");
-    const double k = deg ? M_PI / 180.0 : 1.0;
-    bool any = false;
-    for (const std::string& n : names)
-      if (globMatch(glob, n)) {
-        auto& rs = d.path_fitting.ranges;
-        auto it = std::find_if(rs.begin(), rs.end(),
-                               [&](const PathFitRange& r) { return r.coordinate == n; });
-        if (it != rs.end())
-          *it = {n, lo * k, hi * k};  // a later option overrides an earlier one
-        else
-          rs.push_back({n, lo * k, hi * k});
-        any = true;
-      }
-    if (!any)
-      throw InputError("--fit-range '" + text + "': no coordinate matches '" + glob + "'" +
-                       didYouMean(glob, names));
-  }
-}
-}  // namespace
-
-int importOsimMain(int argc, char** argv) {
-  const char* usage =
-      "usage: dynopt import-osim IN.osim -o OUT.yaml [--add-foot-contacts] "
-      "[--contacts-from OTHER.osim] [--fit-range-deg GLOB=MIN,MAX ...] [--fit-range GLOB=MIN,MAX "
-      "...] [--fit-target FRACTION] [--no-fit]\n"
-      "  --fit-target: the path surrogates' validation error must stay below FRACTION x the\n"
-      "  fit tolerance (path_fitting.target_fraction, default 0.5; in (0, 1])\n";
-  std::string in, out, contacts_from;
-  std::vector<std::pair<std::string, bool>> fit_ranges;  // (text, degrees)
-  bool add_feet = false, fit = true;
-  std::string fit_target;  // as given (recorded in the file's provenance line)
-  int i = 1;
-  if (i < argc && std::string(argv[i]) == "import-osim") ++i;
-  for (; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "-o" || a == "--output") {
-      if (++i >= argc) {
-        std::cerr << usage;
-        return 2;
-      }
-      out = argv[i];
-    } else if (a == "--add-foot-contacts") {
-      add_feet = true;
-    } else if (a == "--contacts-from") {
-      if (++i >= argc) {
-        std::cerr << usage;
-        return 2;
-      }
-      contacts_from = argv[i];
-    } else if (a == "--fit-range" || a == "--fit-range-deg") {
-      if (++i >= argc) {
-        std::cerr << usage;
-        return 2;
-      }
-      fit_ranges.emplace_back(argv[i], a == "--fit-range-deg");
-    } else if (a == "--fit-target") {
-      if (++i >= argc) {
-        std::cerr << usage;
-        return 2;
-      }
-      fit_target = argv[i];
-      char* end = nullptr;
-      const double f = std::strtod(fit_target.c_str(), &end);
-      if (end == fit_target.c_str() || *end != '\0' || !(f > 0.0 && f <= 1.0)) {
-        std::cerr << "import-osim: --fit-target '" << fit_target
-                  << "': expected a number in (0, 1]\n";
-        return 2;
-      }
-    } else if (a == "--no-fit") {
-      fit = false;
-    } else if (a == "-h" || a == "--help") {
-      std::cout << usage;
-      return 0;
-    } else if (!a.empty() && a[0] == '-') {
-      std::cerr << "import-osim: unknown option '" << a << "'\n" << usage;
-      return 2;
-    } else if (in.empty()) {
-      in = a;
-    } else {
-      std::cerr << "import-osim: more than one input file\n" << usage;
-      return 2;
-    }
-  }
-  if (in.empty() || out.empty()) {
-    std::cerr << usage;
-    return 2;
-  }
-  try {
-    OsimImportResult r = importOsimWithWarnings(in);
-    ModelDescription& d = r.model;
-    namespace fs = std::filesystem;
-    std::string cmd = "dynopt import-osim " + fs::path(in).filename().string() + " -o " +
-                      fs::path(out).filename().string();
-    if (add_feet) cmd += " --add-foot-contacts";
-    if (!contacts_from.empty())
-      cmd += " --contacts-from " + fs::path(contacts_from).filename().string();
-    for (const auto& [t, deg] : fit_ranges) cmd += (deg ? " --fit-range-deg " : " --fit-range ") + t;
-    if (!fit_target.empty()) {
-      cmd += " --fit-target " + fit_target;
-      d.path_fitting.target_fraction = std::strtod(fit_target.c_str(), nullptr);
-    }
-    applyFitRanges(d, fit_ranges);
-    d.notes.push_back("Converted from the OpenSim model " + fs::path(in).filename().string() +
-                      " (opensim-org/opensim-models, CC BY 3.0) with: " + cmd);
-    d.notes.push_back(
-        "Changes from the original: dynopt YAML format; CustomJoint axes as translations-then-"
-        "rotations primitives; SimmSpline functions as natural cubic splines through the same "
-        "knots; slow-twitch fractions and specific tension added; polynomial path surrogates "
-        "fitted; Thelen/Millard curve shapes not kept (dynopt uses De Groote 2016 curves).");
-    if (add_feet) {
-      addContacts(d, defaultFootContacts());
-      d.notes.push_back(
-          "Foot contacts: 5 spheres per foot (heel lateral/medial, lateral/medial metatarsal "
-          "heads on calcn, one on toes; radius 0.01 m) at the positions of the OpenSim Jumper "
-          "model (DynamicJumperModel.osim; Delp, Loan, Hoy, Zajac, Topp, Rosen, Thelen, "
-          "Anderson, Seth, Reinbolt; derivative of the CC BY 3.0 Gait2354 model), its "
-          "Hunt-Crossley parameters converted to exponent 1.5.");
-    }
-    if (!contacts_from.empty()) {
-      addContacts(d, contactsFromOsim(contacts_from));
-      d.notes.push_back("Contact spheres and Hunt-Crossley parameters from " +
-                        fs::path(contacts_from).filename().string() +
-                        " (converted to exponent 1.5, see osim_import.hpp).");
-    }
-    if (!d.muscles.empty()) {
-      std::set<std::string> seen;
-      std::string st = "Slow-twitch fibre fractions (dimensionless): ";
-      bool first = true;
-      for (const MuscleSpec& ms : d.muscles) {
-        std::string base = ms.name;
-        if (base.ends_with("_r") || base.ends_with("_l")) base = base.substr(0, base.size() - 2);
-        if (!seen.insert(base).second) continue;
-        const SlowTwitchEntry e = slowTwitchFraction(ms.name);
-        st += (first ? "" : "; ") + base + " " + formatNumber(e.fraction) + " (" + e.source +
-              ")";
-        first = false;
-      }
-      d.notes.push_back(st + ". Johnson M.A., Polgar J., Weightman D., Appleton D. (1973) J "
-                             "Neurol Sci 18:111-129; Uchida T.K., Hicks J.L., Dembia C.L., Delp "
-                             "S.L. (2016) PLoS ONE 11:e0150378. Specific tension 0.25 MPa for all "
-                             "muscles (Umberger et al. 2003).");
-    }
-    for (const std::string& w : r.warnings) std::cerr << "import-osim: warning: " << w << "\n";
-    if (fit) {
-      const PathFitReport rep = fitPathSurrogates(d);
-      std::cerr << "import-osim: fitted " << rep.fitted << " path surrogates in "
-                << rep.seconds << " s\n";
-    }
-    writeModelFile(d, out);
-    std::cout << modelSummary(d);
-    std::cout << "wrote " << out << "\n";
-  } catch (const InputError& e) {
-    std::cerr << "import-osim: " << e.what() << "\n";
-    return 2;
-  }
-  return 0;
 }
 
 }  // namespace dynopt::bodies

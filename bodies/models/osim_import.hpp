@@ -1,6 +1,7 @@
 #pragma once
 /// \file osim_import.hpp
-/// OpenSim 4 XML (.osim) importer and the `dynopt import-osim` command.
+/// OpenSim 4 XML (.osim) importer (the whole `dynopt import-osim` conversion:
+/// osim_conversion.hpp).
 ///
 /// Supported: bodies (mass, mass centre, inertia), CustomJoint (coordinates and the six
 /// TransformAxis with LinearFunction, Constant, SimmSpline or NaturalCubicSpline functions),
@@ -36,7 +37,8 @@ struct OsimImportResult {
   std::vector<std::string> warnings;  ///< skipped elements and approximations
 };
 
-/// Imports an OpenSim 4 model. Slow-twitch fractions come from slowTwitchFraction().
+/// Imports an OpenSim 4 model. Slow-twitch fractions come from slowTwitchFraction()
+/// (fibre_types.hpp).
 /// \throws InputError "FILE:LINE: element: message" for unsupported or malformed content
 OsimImportResult importOsimWithWarnings(const std::string& osim_path);
 /// Same, model only.
@@ -45,29 +47,11 @@ ModelDescription importOsim(const std::string& osim_path);
 /// Contact spheres of an OpenSim model (ContactSphere + HuntCrossleyForce parameters).
 std::vector<ContactSpec> contactsFromOsim(const std::string& osim_path);
 
-/// The Jumper model's five contact spheres per foot (models.md section 3: heel lateral /
-/// medial and lateral / medial metatarsal heads on calcn_r/l, one on toes_r/l; radius 0.01 m;
-/// Hunt-Crossley stiffness 1e8 Pa, dissipation 0.5 s/m converted as above).
-std::vector<ContactSpec> defaultFootContacts();
-
-/// Adds contacts to a model, checking that their bodies exist. \throws InputError
-void addContacts(ModelDescription& model, const std::vector<ContactSpec>& contacts);
-
-/// Slow-twitch fibre fraction of a muscle from its name (side suffix _r/_l ignored), and a
-/// short source text ("Johnson et al. 1973 via Uchida et al. 2016", "estimate: ...").
-struct SlowTwitchEntry {
-  double fraction = 0.5;
-  std::string source;
-};
-SlowTwitchEntry slowTwitchFraction(const std::string& muscle_name);
-
-/// `dynopt import-osim IN.osim -o OUT.yaml [--add-foot-contacts] [--contacts-from OTHER.osim]
-/// [--fit-range-deg GLOB=MIN,MAX ...] [--fit-range GLOB=MIN,MAX ...] [--no-fit]`: converts,
-/// adds the contacts, narrows the path fitting ranges of the coordinates matching GLOB (deg or
-/// rad; a later option overrides an earlier one), fits the path surrogates (unless --no-fit),
-/// writes the model YAML (credit line and the command in its header) and prints its summary.
-/// argv[0] is the program name; argv[1] "import-osim" is optional.
-/// \return 0 on success, 2 on input errors (message on stderr)
-int importOsimMain(int argc, char** argv);
+/// GroundContactParameters of an OpenSim Hunt-Crossley sphere (stiffness k in Pa, dissipation
+/// c in s/m, radius in m, static / dynamic / viscous friction coefficients, transition velocity
+/// in m/s, ground height in m), converted as above (exponent 1.5).
+GroundContactParameters huntCrossleyToGround(double k, double c, double radius, double mus,
+                                             double mud, double muv, double vt,
+                                             double ground_height);
 
 }  // namespace dynopt::bodies

@@ -4,9 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
-#include <iostream>
 #include <map>
 #include <sstream>
 #include <unistd.h>
@@ -369,7 +367,7 @@ ordered_json writeSpeechMetrics(const fs::path& dir) {
   return j;
 }
 
-void cachePathSurrogates(const fs::path& model_file) {
+PathCacheReport cachePathSurrogates(const fs::path& model_file) {
   std::ifstream in(model_file, std::ios::binary);
   if (!in) throw InputError(model_file.string() + ": cannot open model file");
   std::stringstream ss;
@@ -398,47 +396,7 @@ void cachePathSurrogates(const fs::path& model_file) {
   bodies::loadModelFile(model_file.string(), {}, &check);
   if (check.fitted != 0)
     throw InternalError("cache-paths: " + std::to_string(check.fitted) + " surrogates still stale");
-  std::printf("%s: cached %zu path surrogates (max error %.2f um, %s)\n", model_file.c_str(),
-              model.path_surrogates.size(), rep.max_error * 1e6, rep.worst_muscle.c_str());
-}
-
-int speechMain(const std::vector<std::string>& args) {
-  static const char* usage =
-      "usage: dynopt speech metrics DIR...\n\n"
-      "Post-processes jaw-cycle result folders (dynopt run of configs/speech/*.yaml): writes\n"
-      "DIR/speech_metrics.json (energy per cycle and per second, heat terms, work, bursts of\n"
-      "closers / openers / hyoid muscles, peak excitations, incisor / condyle / hyoid paths)\n"
-      "and DIR/speech_paths.csv. See speech/README.md. Exit codes: 0 ok, 2 bad input.\n"
-      "\n"
-      "       dynopt speech cache-paths MODEL.yaml\n\n"
-      "Fits the model's path surrogates and appends them to the (hand-written) model file as\n"
-      "a generated path_surrogates section, replacing an earlier generated one, so that runs\n"
-      "load them instead of refitting (configs/models/jaw_hyoid.yaml).\n";
-  if (args.empty() || args[0] == "-h" || args[0] == "--help") {
-    std::cout << usage;
-    return args.empty() ? 2 : 0;
-  }
-  if (args[0] == "cache-paths") {
-    if (args.size() != 2) throw InputError("speech cache-paths: give one model file");
-    cachePathSurrogates(args[1]);
-    return 0;
-  }
-  if (args[0] != "metrics")
-    throw InputError("speech: unknown subcommand '" + args[0] + "' (dynopt speech --help)");
-  if (args.size() < 2) throw InputError("speech metrics: no result folder given");
-  for (size_t i = 1; i < args.size(); ++i) {
-    const ordered_json j = writeSpeechMetrics(args[i]);
-    std::printf("%s: f %.3g Hz, opening %.2f mm, energy %.5g J/cycle, %.5g W, peak excitation "
-                "%.3f (%s)\n",
-                args[i].c_str(), j["frequency_hz"].get<double>(),
-                j["paths"].contains("lower_incisor")
-                    ? j["paths"]["lower_incisor"]["y_range_mm"].get<double>()
-                    : std::nan(""),
-                j["energy"]["per_cycle_J"].get<double>(), j["energy"]["per_second_W"].get<double>(),
-                j["excitation"]["peak"].get<double>(),
-                j["excitation"]["peak_muscle"].get<std::string>().c_str());
-  }
-  return 0;
+  return {model.path_surrogates.size(), rep.max_error, rep.worst_muscle};
 }
 
 }  // namespace dynopt::speech

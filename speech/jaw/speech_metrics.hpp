@@ -4,7 +4,7 @@
 /// energy per cycle and per second, each heat term and the work, muscle groups' burst timing,
 /// peak excitations and the incisor, condyle and hyoid paths. Written to
 /// `<dir>/speech_metrics.json` (and the paths to `<dir>/speech_paths.csv`) by
-/// `dynopt speech metrics DIR...`; a sweep tabulates them with metric paths
+/// `dynopt speech metrics DIR...` (app/cmd_speech.cpp); a sweep tabulates them with metric paths
 /// `speech_metrics.json:energy.per_cycle_J` (see engine/sweep/sweep.hpp).
 ///
 /// **Inputs.** `config.resolved.yaml` (the plant is rebuilt from it), `states.csv`,
@@ -30,6 +30,7 @@
 /// and its maximum. Phases are t/T in [0, 1) with t = 0 the closed instant;
 /// `bursts.closer_peak_lag` (`closer_onset_lag`) is the phase by which the closers' peak (onset)
 /// follows the openers' peak (onset), in [0, 1).
+#include <cstddef>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -48,14 +49,17 @@ nlohmann::ordered_json computeSpeechMetrics(const std::filesystem::path& dir);
 /// the metrics.
 nlohmann::ordered_json writeSpeechMetrics(const std::filesystem::path& dir);
 
+/// What cachePathSurrogates stored.
+struct PathCacheReport {
+  std::size_t cached = 0;    ///< path surrogates now in the file
+  double max_error = 0.0;    ///< m, largest validation length error of the fits
+  std::string worst_muscle;  ///< where it occurs
+};
+
 /// Fits the path surrogates of a hand-written model file and appends them as a generated
 /// `path_surrogates` section (replacing an earlier generated one; the rest of the file, with
-/// its comments, is kept), so that loading reuses them instead of refitting.
-void cachePathSurrogates(const std::filesystem::path& model_file);
-
-/// `dynopt speech ...` (argv after "speech"): `metrics DIR...` writes the files of each folder
-/// and prints one line per folder; `cache-paths MODEL.yaml` runs cachePathSurrogates. Returns
-/// the exit code (0, or 2 for bad input).
-int speechMain(const std::vector<std::string>& args);
+/// its comments, is kept), so that loading reuses them instead of refitting
+/// (`dynopt speech cache-paths`, app/cmd_speech.cpp).
+PathCacheReport cachePathSurrogates(const std::filesystem::path& model_file);
 
 }  // namespace dynopt::speech

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
 #include <sstream>
 
 #include "bodies/models/model_summary.hpp"
@@ -255,110 +254,18 @@ SimulationResult simulate(const MusculoskeletalSetup& setup, const Eigen::Vector
   return r;
 }
 
-const char* simulateUsage() {
-  return "usage: dynopt simulate MODEL.yaml (--controls FILE.csv|.sto | --constant VALUE)\n"
-         "                       --duration T [-o DIR] [--initial FILE] [--on-ground]\n"
-         "                       [--step DT] [--rtol R] [--atol A] [--force]\n"
-         "\n"
-         "Forward simulation of the musculoskeletal model with CVODES (BDF, analytic Jacobian).\n"
-         "Excitations are constant (--constant, in [0, 1]) or read from a CSV / .sto file with a\n"
-         "time column and one column per muscle (e/<muscle>, <muscle> or /forceset/<muscle>),\n"
-         "interpolated linearly and held at the file's ends. The motion starts from the model's\n"
-         "default pose at rest, activations equal to the first excitations, tendon forces at\n"
-         "their isometric equilibrium; --initial FILE overrides the states named in its first\n"
-         "row (columns q/<coordinate>, v/..., a/<muscle>, ft/...).\n"
-         "\n"
-         "  --duration T       simulated time, s\n"
-         "  --on-ground        lower the default pose until the contacts carry the body weight\n"
-         "  --step DT          output interval, s (default 0.005)\n"
-         "  --rtol, --atol     CVODES tolerances (default 1e-6, 1e-8 in state units)\n"
-         "  -o, --output DIR   results folder (default results/simulate_<model file name>)\n"
-         "  --force            replace an existing results folder (atomically)\n"
-         "\n"
-         "Writes states.csv, controls.csv, solution.sto, grf.csv (N), muscle_forces.csv (N),\n"
-         "summary.json and config.resolved.yaml (the settings). Progress goes to stderr.\n"
-         "Exit codes: 0 done, 2 bad input (nothing written), 3 the integration failed (the rows\n"
-         "up to the failure are written).\n";
-}
-
-int simulateMain(const std::vector<std::string>& a) {
-  std::string model_file, controls_file, initial_file, out_dir;
-  std::optional<double> constant, duration;
-  double step = 0.005;
-  SimulationSettings settings;
-  bool force = false, on_ground = false;
-  const auto number = [](const std::string& opt, const std::string& text) {
-    double v = 0.0;
-    size_t used = 0;
-    try {
-      v = std::stod(text, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != text.size() || !std::isfinite(v))
-      throw InputError("option " + opt + ": '" + text + "' is not a number");
-    return v;
-  };
-  for (size_t i = 0; i < a.size(); ++i) {
-    const std::string& s = a[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= a.size()) throw InputError("option " + s + " needs a value");
-      return a[++i];
-    };
-    if (s == "-h" || s == "--help") {
-      std::cout << simulateUsage();
-      return 0;
-    } else if (s == "--controls") {
-      controls_file = value();
-    } else if (s == "--constant") {
-      constant = number(s, value());
-    } else if (s == "--duration") {
-      duration = number(s, value());
-    } else if (s == "-o" || s == "--output") {
-      out_dir = value();
-    } else if (s == "--initial") {
-      initial_file = value();
-    } else if (s == "--step") {
-      step = number(s, value());
-    } else if (s == "--rtol") {
-      settings.cvodes.rtol = number(s, value());
-    } else if (s == "--atol") {
-      settings.cvodes.atol = number(s, value());
-    } else if (s == "--force") {
-      force = true;
-    } else if (s == "--on-ground") {
-      on_ground = true;
-    } else if (!s.empty() && s[0] == '-') {
-      throw InputError("unknown option '" + s + "'" +
-                       didYouMean(s, {"--controls", "--constant", "--duration", "--output",
-                                      "--initial", "--step", "--rtol", "--atol", "--force",
-                                      "--on-ground", "--help"}) +
-                       " (dynopt simulate --help)");
-    } else if (model_file.empty()) {
-      model_file = s;
-    } else {
-      throw InputError("unexpected argument '" + s + "' (one model file only)");
-    }
-  }
-  if (model_file.empty()) throw InputError("missing the model file (MODEL.yaml)");
-  if (controls_file.empty() == !constant.has_value())
-    throw InputError(constant ? "give either --controls or --constant, not both"
-                              : "give the excitations: --controls FILE or --constant VALUE");
-  if (!duration) throw InputError("missing --duration T (s)");
-  if (!(*duration > 0.0)) throw InputError("--duration must be positive");
-  if (!(step > 0.0)) throw InputError("--step must be positive");
-  if (!(settings.cvodes.rtol > 0.0) || !(settings.cvodes.atol > 0.0))
-    throw InputError("--rtol and --atol must be positive");
-  if (constant && !(*constant >= 0.0 && *constant <= 1.0))
-    throw InputError("--constant " + formatNumber(*constant) + " is outside [0, 1]");
-  if (!fs::exists(model_file)) throw InputError(model_file + ": no such model file");
-  if (!isModelFile(model_file))
-    throw InputError(model_file + ": not a model file (no top-level 'bodies' key)");
-  if (out_dir.empty()) out_dir = "results/simulate_" + fs::path(model_file).stem().string();
-  checkResultFolder(out_dir, force);  // fail before the work
+SimulationRun simulateModelFile(const SimulationRequest& q,
+                                const std::function<void(const std::string&)>& log) {
+  if (!fs::exists(q.model_file)) throw InputError(q.model_file + ": no such model file");
+  if (!isModelFile(q.model_file))
+    throw InputError(q.model_file + ": not a model file (no top-level 'bodies' key)");
+  SimulationRun run;
+  run.dir = q.out_dir.empty() ? "results/simulate_" + fs::path(q.model_file).stem().string()
+                              : q.out_dir;
+  checkResultFolder(run.dir, q.force);  // fail before the work
 
   const auto t_setup = std::chrono::steady_clock::now();
-  const MusculoskeletalSetup setup = loadMusculoskeletalSetup(model_file, {});
+  const MusculoskeletalSetup setup = loadMusculoskeletalSetup(q.model_file, {});
   const auto& plant = *setup.plant;
   const int nm = plant.numMuscles();
   const int nq = plant.numCoordinates();
@@ -366,40 +273,43 @@ int simulateMain(const std::vector<std::string>& a) {
   for (const auto& m : setup.model.muscles) muscles.push_back(m.name);
 
   PiecewiseLinearControl u;
-  if (constant) {
-    u = constantExcitation(nm, *constant);
+  if (q.constant) {
+    u = constantExcitation(nm, *q.constant);
   } else {
     std::vector<std::string> ignored;
-    u = excitationFromTable(readTable(controls_file), controls_file, muscles, *duration, &ignored);
+    u = excitationFromTable(readTable(q.controls_file), q.controls_file, muscles, q.duration,
+                            &ignored);
     if (!ignored.empty())
-      std::cerr << "dynopt: note: " << controls_file << ": ignored " << ignored.size()
-                << " column(s) that name no muscle: " << listSome(ignored) << "\n";
+      log("dynopt: note: " + q.controls_file + ": ignored " + std::to_string(ignored.size()) +
+          " column(s) that name no muscle: " + listSome(ignored));
   }
   Eigen::VectorXd q0 = setup.skeleton.defaultCoordinates();
-  if (on_ground) q0 = lowerToCarryWeight(setup, q0);
+  if (q.on_ground) q0 = lowerToCarryWeight(setup, q0);
   Eigen::VectorXd x0 = restingState(setup, q0, u.values.row(0).transpose());
-  if (!initial_file.empty()) {
+  if (!q.initial_file.empty()) {
     std::vector<std::string> ignored;
-    x0 = initialStateFromTable(setup, readTable(initial_file), initial_file, x0, &ignored);
+    x0 = initialStateFromTable(setup, readTable(q.initial_file), q.initial_file, x0, &ignored);
     if (!ignored.empty())
-      std::cerr << "dynopt: note: " << initial_file << ": ignored " << ignored.size()
-                << " column(s) that name no state: " << listSome(ignored) << "\n";
+      log("dynopt: note: " + q.initial_file + ": ignored " + std::to_string(ignored.size()) +
+          " column(s) that name no state: " + listSome(ignored));
   }
   const double setup_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_setup).count();
-  std::cerr << "simulate: " << plant.summary() << "\n";
-  std::cerr << "simulate: " << formatNumber(*duration) << " s, " << u.tau.size()
-            << " excitation nodes, " << nq << " coordinates, " << nm << " muscles, rtol "
-            << formatNumber(settings.cvodes.rtol) << ", atol "
-            << formatNumber(settings.cvodes.atol) << "\n";
+  log("simulate: " + plant.summary());
+  log("simulate: " + formatNumber(q.duration) + " s, " + std::to_string(u.tau.size()) +
+      " excitation nodes, " + std::to_string(nq) + " coordinates, " + std::to_string(nm) +
+      " muscles, rtol " + formatNumber(q.cvodes.rtol) + ", atol " + formatNumber(q.cvodes.atol));
 
-  settings.duration = *duration;
-  settings.output_step = step;
-  settings.progress = [](const std::string& l) { std::cerr << l << "\n"; };
-  const SimulationResult r = simulate(setup, x0, u, settings);
+  SimulationSettings settings;
+  settings.cvodes = q.cvodes;
+  settings.duration = q.duration;
+  settings.output_step = q.output_step;
+  settings.progress = log;
+  run.result = simulate(setup, x0, u, settings);
+  const SimulationResult& r = run.result;
 
   Solution sol;
-  sol.name = "simulate_" + fs::path(model_file).stem().string();
+  sol.name = "simulate_" + fs::path(q.model_file).stem().string();
   sol.status = r.completed ? "simulated" : r.interrupted ? "interrupted" : "integration_failed";
   sol.converged = r.completed;
   sol.ipopt_status_name = r.completed ? "" : r.failure;
@@ -411,32 +321,33 @@ int simulateMain(const std::vector<std::string>& a) {
   sol.size.variables = plant.numStates();
   sol.plant = plant.summary();
   sol.transcription = "forward simulation (CVODES BDF, analytic Jacobian, rtol " +
-                      formatNumber(settings.cvodes.rtol) + ", atol " +
-                      formatNumber(settings.cvodes.atol) + ", " + std::to_string(r.steps) +
-                      " steps, " + std::to_string(r.rhs_evals) + " right-hand sides)";
+                      formatNumber(q.cvodes.rtol) + ", atol " + formatNumber(q.cvodes.atol) +
+                      ", " + std::to_string(r.steps) + " steps, " + std::to_string(r.rhs_evals) +
+                      " right-hand sides)";
   sol.hessian = "none";
-  sol.task_file = fs::absolute(model_file).string();
+  sol.task_file = fs::absolute(q.model_file).string();
   sol.trajectory = r.trajectory;
 
   std::ostringstream yaml;
   yaml << "# dynopt simulate settings (not a task file); rerun with the command below\n"
-       << "# dynopt simulate " << model_file
-       << (constant ? " --constant " + formatNumber(*constant) : " --controls " + controls_file)
-       << " --duration " << formatNumber(*duration)
-       << (initial_file.empty() ? "" : " --initial " + initial_file)
-       << (on_ground ? " --on-ground" : "") << " --step "
-       << formatNumber(step) << "\n"
-       << "model: \"" << fs::absolute(model_file).string() << "\"\n"
-       << "controls: \"" << (controls_file.empty() ? "" : fs::absolute(controls_file).string())
+       << "# dynopt simulate " << q.model_file
+       << (q.constant ? " --constant " + formatNumber(*q.constant)
+                      : " --controls " + q.controls_file)
+       << " --duration " << formatNumber(q.duration)
+       << (q.initial_file.empty() ? "" : " --initial " + q.initial_file)
+       << (q.on_ground ? " --on-ground" : "") << " --step " << formatNumber(q.output_step)
+       << "\n"
+       << "model: \"" << fs::absolute(q.model_file).string() << "\"\n"
+       << "controls: \""
+       << (q.controls_file.empty() ? "" : fs::absolute(q.controls_file).string()) << "\"\n"
+       << "constant: " << (q.constant ? formatNumber(*q.constant) : "null") << "\n"
+       << "duration: " << formatNumber(q.duration) << "  # s\n"
+       << "initial: \"" << (q.initial_file.empty() ? "" : fs::absolute(q.initial_file).string())
        << "\"\n"
-       << "constant: " << (constant ? formatNumber(*constant) : "null") << "\n"
-       << "duration: " << formatNumber(*duration) << "  # s\n"
-       << "initial: \"" << (initial_file.empty() ? "" : fs::absolute(initial_file).string())
-       << "\"\n"
-       << "on_ground: " << (on_ground ? "true" : "false") << "\n"
-       << "step: " << formatNumber(step) << "  # s\n"
-       << "rtol: " << formatNumber(settings.cvodes.rtol) << "\n"
-       << "atol: " << formatNumber(settings.cvodes.atol) << "\n";
+       << "on_ground: " << (q.on_ground ? "true" : "false") << "\n"
+       << "step: " << formatNumber(q.output_step) << "  # s\n"
+       << "rtol: " << formatNumber(q.cvodes.rtol) << "\n"
+       << "atol: " << formatNumber(q.cvodes.atol) << "\n";
 
   const auto csv = [](const Table& t) {
     std::ostringstream os;
@@ -444,23 +355,11 @@ int simulateMain(const std::vector<std::string>& a) {
     return os.str();
   };
   ResultOptions ro;
-  ro.force = force;
+  ro.force = q.force;
   ro.write_sto = true;
   ro.extra_files = {{"grf.csv", csv(r.grf)}, {"muscle_forces.csv", csv(r.muscle_forces)}};
-  writeResultFolder(out_dir, sol, yaml.str(), ro);
-  if (r.interrupted) {
-    std::cerr << "dynopt: simulation interrupted at t = " << formatNumber(r.failed_at)
-              << " s; wrote the rows up to there to " << out_dir << "\n";
-    return 3;
-  }
-  if (!r.completed) {
-    std::cerr << "dynopt: simulation failed at t = " << formatNumber(r.failed_at)
-              << " s: " << r.failure << "\nwrote the rows up to there to " << out_dir << "\n";
-    return 3;
-  }
-  std::cerr << "simulate: done in " << fmt("%.2f", r.seconds) << " s (" << r.steps
-            << " steps); wrote " << out_dir << "\n";
-  return 0;
+  writeResultFolder(run.dir, sol, yaml.str(), ro);
+  return run;
 }
 
 }  // namespace dynopt::tasks

@@ -1,7 +1,7 @@
 #pragma once
 /// \file simulate.hpp
-/// Forward simulation of a `bodies::MusculoskeletalPlant` with CVODES, and the
-/// `dynopt simulate` command.
+/// Forward simulation of a `bodies::MusculoskeletalPlant` with CVODES, and of a model file into
+/// a results folder (`dynopt simulate`).
 ///
 /// The excitations e(t) (one per muscle, -) are either constant or read from a CSV / .sto file
 /// and interpolated linearly (first-order hold through the file's rows, clamped at its ends);
@@ -9,8 +9,9 @@
 /// CvodesIntegrator (BDF, dense Newton with the plant's analytic dynamics Jacobian, restarted
 /// at every control node). By default the motion starts from the model's default pose at rest,
 /// with activations equal to the initial excitations and every tendon force at its isometric
-/// equilibrium (restingState); `--on-ground` first lowers the pose until the contacts carry the
-/// body weight, and `--initial FILE` overrides any state named in the file's first row. Results go to an atomic result folder (engine/io/result_writer.hpp): states.csv,
+/// equilibrium (restingState); `on_ground` first lowers the pose until the contacts carry the
+/// body weight, and an initial-state file overrides any state named in its first row. Results
+/// go to an atomic result folder (engine/io/result_writer.hpp): states.csv,
 /// controls.csv, solution.sto, grf.csv (every grf/<group>/x|y|z output, N), muscle_forces.csv
 /// (every muscle_force/<muscle> output, N), summary.json and the simulation settings.
 #include <functional>
@@ -82,14 +83,32 @@ SimulationResult simulate(const MusculoskeletalSetup& setup, const Eigen::Vector
                           const PiecewiseLinearControl& excitation,
                           const SimulationSettings& settings);
 
-/// `dynopt simulate MODEL.yaml (--controls FILE | --constant VALUE) --duration T [-o DIR]
-/// [--initial FILE] [--on-ground] [--step DT] [--rtol R] [--atol A] [--force]`; args exclude
-/// "simulate".
-/// \return 0 done, 3 the integration failed (partial results written); throws InputError for
-///   bad input (nothing written)
-int simulateMain(const std::vector<std::string>& args);
+/// One forward simulation of a model file into a results folder, as `dynopt simulate` runs it
+/// (the command's argument parsing is app/cmd_simulate.cpp).
+struct SimulationRequest {
+  std::string model_file;
+  std::optional<double> constant;  ///< every excitation constant at this value (in [0, 1])
+  std::string controls_file;       ///< else the excitations from this CSV / .sto table
+  double duration = 0.0;           ///< s, > 0
+  double output_step = 0.005;      ///< s, > 0
+  std::string initial_file;        ///< states named in its first row override the default start
+  bool on_ground = false;          ///< lower the default pose until the contacts carry the weight
+  CvodesOptions cvodes = SimulationSettings::defaultSimulationCvodesOptions();
+  std::string out_dir;             ///< "" = results/simulate_<model file stem>
+  bool force = false;              ///< replace an existing results folder (atomically)
+};
 
-/// Usage text of `dynopt simulate`.
-const char* simulateUsage();
+struct SimulationRun {
+  SimulationResult result;
+  std::string dir;  ///< the results folder written
+};
+
+/// Checks the model file and the results folder (InputError, nothing written), loads the model,
+/// builds the excitations and the initial state, simulates and writes the folder (see the top
+/// of this file; config.resolved.yaml holds the settings). Notes and progress lines go to `log`.
+/// A failed or interrupted integration still writes the rows up to there (result.completed /
+/// result.interrupted tell).
+SimulationRun simulateModelFile(const SimulationRequest& request,
+                                const std::function<void(const std::string&)>& log);
 
 }  // namespace dynopt::tasks

@@ -20,7 +20,7 @@
 #include "engine/transcription/collocation.hpp"
 #include "engine/transcription/scaling.hpp"
 #include "engine/transcription/shooting.hpp"
-#include "tests/engine/shooting/shooting_problems.hpp"
+#include "tests/support/shooting_problems.hpp"
 
 using namespace dynopt;
 using namespace dynopt::shooting_test;
@@ -38,16 +38,6 @@ double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-IpoptOptions lbfgs() {
-  IpoptOptions o;
-  o.hessian = HessianMode::LimitedMemory;
-  o.tolerance = 1e-9;
-  o.bound_relax_factor = 0.0;
-  o.progress = false;
-  o.max_iterations = 1000;
-  return o;
 }
 
 struct Row {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "bodies/skeleton/bullet_multibody.hpp"
-#include "bodies/skeleton/example_models.hpp"
+#include "tests/support/example_models.hpp"
 #include "bodies/skeleton/skeleton_algorithms.hpp"
 #include "bodies/skeleton/skeleton_derivatives.hpp"
 

@@ -1,4 +1,5 @@
-// Tests of the OpenSim importer and of the shipped model files (bodies/models/osim_import.hpp).
+// Tests of the OpenSim importer and of the shipped model files (bodies/models/osim_import.hpp);
+// the whole conversion as `dynopt import-osim` runs it is tested in tests/app/import_osim_test.cpp.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include "bodies/models/model_file.hpp"
 #include "bodies/models/model_paths.hpp"
 #include "bodies/models/model_summary.hpp"
+#include "bodies/models/osim_conversion.hpp"
 #include "bodies/models/osim_import.hpp"
 #include "bodies/paths/path_fitting.hpp"
 #include "bodies/skeleton/skeleton_algorithms.hpp"
@@ -39,27 +41,6 @@ std::string readText(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
-}
-
-/// The exact arguments the shipped files were made with (see their headers).
-const std::vector<std::string> kFullbodyArgs = {
-    "--contacts-from", kJumper,
-    "--fit-range-deg", "hip_flexion_?=-30,90",
-    "--fit-range-deg", "hip_adduction_?=-50,30",
-    "--fit-range-deg", "hip_rotation_?=-45,45",
-    "--fit-range-deg", "lumbar_extension=-75,25",
-    "--fit-range-deg", "lumbar_bending=-45,45",
-    "--fit-range-deg", "lumbar_rotation=-45,45",
-    "--fit-target", "0.8"};
-const std::vector<std::string> kPlanarArgs = {"--contacts-from", kJumper, "--fit-range-deg",
-                                              "hip_flexion_?=-30,90"};
-
-int runImport(const std::string& in, const std::string& out, std::vector<std::string> extra) {
-  std::vector<std::string> args = {"dynopt", "import-osim", in, "-o", out};
-  args.insert(args.end(), extra.begin(), extra.end());
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  return importOsimMain(static_cast<int>(argv.size()), argv.data());
 }
 
 TEST(OsimImport, Gait2354CountsAndMass) {
@@ -183,16 +164,6 @@ TEST(OsimImport, ErrorsNameTheFile) {
   EXPECT_THROW(importOsim(path + ".missing"), InputError);
 }
 
-TEST(OsimImport, FitTargetMustBeAFractionInZeroOne) {
-  // checked before the input is read: bad values exit 2 and write nothing
-  const std::string out = (fs::temp_directory_path() / "dynopt_fit_target.yaml").string();
-  fs::remove(out);
-  for (const char* bad : {"abc", "0", "-0.5", "1.5", "0.8x", ""})
-    EXPECT_EQ(runImport("no_such_model.osim", out, {"--fit-target", bad}), 2) << bad;
-  EXPECT_EQ(runImport("no_such_model.osim", out, {"--fit-target"}), 2);
-  EXPECT_FALSE(fs::exists(out));
-}
-
 void checkShipped(const std::string& file, int coords, int muscles, int contacts) {
   const std::string path = kModels + "/" + file;
   ASSERT_TRUE(fs::exists(path)) << path;
@@ -227,26 +198,6 @@ TEST(ShippedModels, FullbodyLoadsWithoutShared) {
 }
 
 TEST(ShippedModels, PlanarLoadsWithoutShared) { checkShipped("planar_10dof_18mus.yaml", 10, 18, 10); }
-
-TEST(ShippedModels, EqualFreshConversions) {
-  SKIP_WITHOUT_SHARED();
-  const fs::path dir = fs::temp_directory_path() / "dynopt_fresh_models";
-  fs::create_directories(dir);
-  for (const auto& [name, in, args] :
-       {std::tuple{std::string("fullbody_23dof_54mus.yaml"), kGait2354, kFullbodyArgs},
-        std::tuple{std::string("planar_10dof_18mus.yaml"), kGait10, kPlanarArgs}}) {
-    const std::string out = (dir / name).string();
-    ASSERT_EQ(runImport(in, out, args), 0);
-    const std::string fresh = readText(out), shipped = readText(kModels + "/" + name);
-    if (fresh != shipped) {
-      std::istringstream a(fresh), b(shipped);
-      std::string la, lb;
-      int line = 1;
-      while (std::getline(a, la) && std::getline(b, lb) && la == lb) ++line;
-      ADD_FAILURE() << name << " differs from a fresh conversion at line " << line;
-    }
-  }
-}
 
 }  // namespace
 }  // namespace dynopt::bodies

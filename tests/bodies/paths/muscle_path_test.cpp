@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "bodies/paths/muscle_path.hpp"
-#include "bodies/skeleton/example_models.hpp"
+#include "tests/support/example_models.hpp"
 #include "engine/core/error.hpp"
 #include "bodies/skeleton/skeleton_algorithms.hpp"
 

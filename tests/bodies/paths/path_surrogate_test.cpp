@@ -8,7 +8,7 @@
 
 #include "bodies/paths/path_fitting.hpp"
 #include "bodies/paths/path_surrogate.hpp"
-#include "bodies/skeleton/example_models.hpp"
+#include "tests/support/example_models.hpp"
 #include "engine/core/error.hpp"
 
 namespace dynopt::bodies {

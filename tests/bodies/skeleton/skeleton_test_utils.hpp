@@ -4,7 +4,7 @@
 /// Lagrangian reference for inverse dynamics.
 #include <random>
 
-#include "bodies/skeleton/example_models.hpp"
+#include "tests/support/example_models.hpp"
 #include "bodies/skeleton/skeleton_algorithms.hpp"
 
 namespace dynopt::bodies::test {

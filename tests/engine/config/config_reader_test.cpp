@@ -13,8 +13,11 @@
 #include "engine/config/registry.hpp"
 #include "engine/config/task_config.hpp"
 #include "tasks/examples/register_examples.hpp"
+#include "tests/support/task_fixture.hpp"
+#include "tests/support/temp_dir.hpp"
 
 using namespace dynopt;
+using dynopt::test_support::TempDir;
 namespace fs = std::filesystem;
 
 namespace {
@@ -90,24 +93,6 @@ std::string errorOf(F&& f) {
   return "";
 }
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string t = (fs::temp_directory_path() / "dynopt_cfg_XXXXXX").string();
-    path = mkdtemp(t.data());
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  fs::path write(const std::string& name, const std::string& text) const {
-    const fs::path p = path / name;
-    fs::create_directories(p.parent_path());
-    std::ofstream(p) << text;
-    return p;
-  }
-};
-
 class Registries : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -117,16 +102,8 @@ class Registries : public ::testing::Test {
   RegistrySet reg;
 };
 
-const char* kTask = R"(name: di
-plant: { type: double_integrator }
-problem:
-  time: { initial: 0.0, final: 1.0 }
-  initial: { x: 0.0, v: 0.0 }
-  final: { x: 1.0, v: 0.0 }
-  costs:
-    - { type: control_effort, weight: 1.0 }
-transcription: { type: trapezoidal, intervals: 20 }
-)";
+const std::string kTask =
+    test_support::doubleIntegratorTask("transcription: { type: trapezoidal, intervals: 20 }\n");
 
 }  // namespace
 

@@ -1,7 +1,7 @@
 // The musculoskeletal plant type on the shipped planar and full-body models: task files build
 // it (errors at their key), the full-body dynamics Jacobian against finite differences at a
 // standing-like state, the static standing equilibrium on the ten foot contacts (vertical ground
-// force = body weight), and the `dynopt check MODEL`, `simulate` and `import-osim` commands.
+// force = body weight); the commands on model files are tested in tests/app/.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +12,7 @@
 #include <random>
 #include <sstream>
 
+#include "engine/components/register_engine.hpp"
 #include "engine/config/config_loader.hpp"
 #include "engine/core/names.hpp"
 #include "engine/config/registry.hpp"
@@ -21,12 +22,12 @@
 #include "engine/study/study.hpp"
 #include "tasks/musculoskeletal/musculoskeletal_setup.hpp"
 #include "tasks/musculoskeletal/register_musculoskeletal.hpp"
-#include "tasks/musculoskeletal/simulate.hpp"
 #include "tasks/musculoskeletal/static_equilibrium.hpp"
-#include "tasks/register/register_all.hpp"
+#include "tests/support/temp_dir.hpp"
 
 using namespace dynopt;
 using namespace dynopt::tasks;
+using dynopt::test_support::TempDir;
 namespace fs = std::filesystem;
 
 namespace {
@@ -37,41 +38,6 @@ const fs::path kPlanar = kModels / "planar_10dof_18mus.yaml";
 
 #define REQUIRE_MODEL(path)                                                      \
   if (!fs::exists(path)) GTEST_SKIP() << "model file " << (path) << " is absent (skipped)"
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string t = (fs::temp_directory_path() / "dynopt_ms_XXXXXX").string();
-    path = mkdtemp(t.data());
-  }
-  ~TempDir() {
-    std::error_code ec;
-    if (!::testing::Test::HasFailure()) fs::remove_all(path, ec);
-  }
-};
-
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
-/// Runs `dynopt ARGS` in `dir`.
-CliRun runDynopt(const fs::path& dir, const std::string& args) {
-  const std::string cmd = "cd '" + dir.string() + "' && '" + std::string(DYNOPT_BINARY) + "' " +
-                          args + " >_out.txt 2>_err.txt";
-  const int st = std::system(cmd.c_str());
-  CliRun r;
-  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  r.out = slurp(dir / "_out.txt");
-  r.err = slurp(dir / "_err.txt");
-  return r;
-}
 
 /// Setups are loaded once per model and option set (the YAML parse and hash checks take a
 /// moment for the full body).
@@ -173,7 +139,10 @@ std::vector<double> standingPoint(const MusculoskeletalSetup& s, unsigned seed) 
 
 class MusculoskeletalTask : public ::testing::Test {
  protected:
-  void SetUp() override { registerAll(reg); }
+  void SetUp() override {
+    registerEngine(reg);
+    registerMusculoskeletal(reg);
+  }
   LoadedTask task(const std::string& text, const fs::path& file) {
     std::ofstream(file) << text;
     return loadTask(file, {}, reg);
@@ -438,145 +407,4 @@ TEST(MusculoskeletalModels, PlanarStandsWithRigidTendons) {
   f->eval(ws.get(), w.data(), &fy);
   const double weight = s.plant->totalMass() * 9.80665;
   EXPECT_NEAR(fy, weight, 0.01 * weight);
-}
-
-// ---------------------------------------------------------------------------------------------
-// Command line: check MODEL, simulate, import-osim
-
-TEST(MusculoskeletalCli, CheckReportsTheFullBodyModel) {
-  REQUIRE_MODEL(kFull);
-  TempDir d;
-  const CliRun r = runDynopt(d.path, "check '" + kFull.string() + "'");
-  ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.out.find("coordinates: 23\n"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("muscles: 54 "), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("contacts: 10\n"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("muscle regions: 24 right leg, 24 left leg, 6 trunk"), std::string::npos)
-      << r.out;
-  EXPECT_NE(r.out.find("path surrogates: 54, max length error"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("total mass: 75.16"), std::string::npos) << r.out;
-  // --set only applies to tasks
-  EXPECT_EQ(runDynopt(d.path, "check '" + kFull.string() + "' --set name=x").code, 2);
-}
-
-TEST(MusculoskeletalCli, SimulatePlanarModelWritesItsFiles) {
-  REQUIRE_MODEL(kPlanar);
-  TempDir d;
-  const CliRun r =
-      runDynopt(d.path, "simulate '" + kPlanar.string() + "' --constant 0.05 --duration 0.1 -o sim");
-  ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.err.find("simulate: t = 0.1 of 0.1 s (100 %)"), std::string::npos) << r.err;
-  for (const char* f : {"states.csv", "controls.csv", "solution.sto", "grf.csv",
-                        "muscle_forces.csv", "summary.json", "config.resolved.yaml"})
-    EXPECT_TRUE(fs::exists(d.path / "sim" / f)) << f;
-  const Table states = readTable(d.path / "sim" / "states.csv");
-  EXPECT_EQ(states.rows(), 21);  // 0, 0.005, ..., 0.1 s
-  EXPECT_EQ(states.columns.size(), 1u + 2 * 10 + 2 * 18);
-  EXPECT_DOUBLE_EQ(states.data(states.rows() - 1, 0), 0.1);
-  const Table grf = readTable(d.path / "sim" / "grf.csv");
-  EXPECT_EQ(grf.columns[1], "grf/right/x");
-  EXPECT_EQ(grf.rows(), 21);
-  const Table mf = readTable(d.path / "sim" / "muscle_forces.csv");
-  EXPECT_EQ(mf.columns.size(), 1u + 18);
-  // the model falls from its default pose: the pelvis height decreases, forces stay finite
-  const int ty = static_cast<int>(std::find(states.columns.begin(), states.columns.end(),
-                                            "q/pelvis_ty") - states.columns.begin());
-  ASSERT_LT(ty, static_cast<int>(states.columns.size()));
-  EXPECT_LT(states.data(20, ty), states.data(0, ty));
-  EXPECT_TRUE(mf.data.allFinite());
-  EXPECT_NE(slurp(d.path / "sim" / "summary.json").find("\"status\": \"simulated\""),
-            std::string::npos);
-  // never overwritten without --force
-  EXPECT_EQ(runDynopt(d.path, "simulate '" + kPlanar.string() + "' --constant 0.05 --duration "
-                              "0.01 -o sim").code,
-            2);
-  // --on-ground: the contacts carry the body weight at the start
-  const CliRun g = runDynopt(d.path, "simulate '" + kPlanar.string() +
-                                         "' --constant 0.05 --duration 0.01 --on-ground -o ground");
-  ASSERT_EQ(g.code, 0) << g.err;
-  const Table g0 = readTable(d.path / "ground" / "grf.csv");
-  EXPECT_NEAR(g0.data(0, 8), 75.1646 * 9.80665, 1e-3);  // grf/total/y at t = 0
-}
-
-TEST(MusculoskeletalCli, SimulateFromAControlsFileAndInitialState) {
-  REQUIRE_MODEL(kPlanar);
-  TempDir d;
-  const auto& s = setupOf(kPlanar);
-  // excitations ramping from 0.02 to 0.3; the initial pose lowered onto the ground
-  std::ofstream c(d.path / "controls.csv");
-  c << "time";
-  for (const auto& m : s.model.muscles) c << "," << m.name;
-  c << ",unrelated\n";
-  for (double t : {0.0, 0.02, 0.05}) {
-    c << t;
-    for (size_t m = 0; m < s.model.muscles.size(); ++m) c << "," << 0.02 + 5.6 * t;
-    c << ",7\n";
-  }
-  c.close();
-  const Eigen::VectorXd q = lowerOntoGround(s, s.skeleton.defaultCoordinates(), 1e-3);
-  std::ofstream ini(d.path / "initial.csv");
-  ini << "time";
-  for (int j = 0; j < 10; ++j) ini << "," << s.plant->states()[j].name;
-  ini << "\n0";
-  for (int j = 0; j < 10; ++j) ini << "," << formatValue(q[j]);
-  ini << "\n";
-  ini.close();
-  const CliRun r = runDynopt(d.path, "simulate '" + kPlanar.string() +
-                                   "' --controls controls.csv --initial initial.csv --duration "
-                                   "0.05 --step 0.01 -o sim");
-  ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.err.find("ignored 1 column(s) that name no muscle: unrelated"), std::string::npos)
-      << r.err;
-  const Table u = readTable(d.path / "sim" / "controls.csv");
-  ASSERT_EQ(u.rows(), 6);
-  EXPECT_NEAR(u.data(1, 1), 0.02 + 5.6 * 0.01, 1e-12);
-  EXPECT_NEAR(u.data(5, 1), 0.3, 1e-12);
-  const Table grf = readTable(d.path / "sim" / "grf.csv");
-  EXPECT_GT(grf.data(0, 8), 0.0);  // grf/total/y: on the ground from the start
-  const Table x = readTable(d.path / "sim" / "states.csv");
-  EXPECT_NEAR(x.data(0, 1 + 1), q[1], 1e-12);
-}
-
-TEST(MusculoskeletalCli, SimulateRejectsBadInput) {
-  REQUIRE_MODEL(kPlanar);
-  TempDir d;
-  const std::string m = "'" + kPlanar.string() + "'";
-  CliRun r = runDynopt(d.path, "simulate " + m + " --constant 0.1");
-  EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("missing --duration"), std::string::npos) << r.err;
-  r = runDynopt(d.path, "simulate " + m + " --duration 0.1");
-  EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("--controls FILE or --constant VALUE"), std::string::npos) << r.err;
-  r = runDynopt(d.path, "simulate " + m + " --constant 1.5 --duration 0.1");
-  EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("outside [0, 1]"), std::string::npos) << r.err;
-  std::ofstream(d.path / "partial.csv") << "time,e/soleus_r\n0,0.1\n";
-  r = runDynopt(d.path, "simulate " + m + " --controls partial.csv --duration 0.1");
-  EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("partial.csv: no excitation column for 17 muscle(s)"), std::string::npos)
-      << r.err;
-  r = runDynopt(d.path, "simulate " + m + " --constant 0.1 --duraton 0.1");
-  EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("did you mean '--duration'?"), std::string::npos) << r.err;
-  std::ofstream(d.path / "task.yaml") << "name: x\nplant: { type: double_integrator }\n";
-  r = runDynopt(d.path, "simulate task.yaml --constant 0.1 --duration 0.1");
-  EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("not a model file"), std::string::npos) << r.err;
-  for (const auto& e : fs::directory_iterator(d.path))
-    EXPECT_FALSE(e.is_directory()) << "wrote " << e.path();
-}
-
-TEST(MusculoskeletalCli, ImportOsimIsWired) {
-  const fs::path osim = fs::path(DYNOPT_SOURCE_DIR) / ".." / "shared" / "data" / "opensim" /
-                        "gait10dof18musc.osim";
-  if (!fs::exists(osim)) GTEST_SKIP() << osim << " is absent";
-  TempDir d;
-  CliRun r = runDynopt(d.path, "import-osim '" + osim.string() + "' -o planar.yaml --add-foot-contacts");
-  ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_TRUE(fs::exists(d.path / "planar.yaml"));
-  r = runDynopt(d.path, "check planar.yaml");
-  ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.out.find("coordinates: 10\n"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("contacts: 10\n"), std::string::npos) << r.out;
-  EXPECT_EQ(runDynopt(d.path, "import-osim").code, 2);
 }

@@ -20,76 +20,45 @@
 #include <sstream>
 #include <thread>
 
+#include "tests/support/cli.hpp"
+#include "tests/support/task_fixture.hpp"
+#include "tests/support/temp_dir.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
+using Result = dynopt::test_support::CliResult;
+using dynopt::test_support::slurp;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
-
+/// A fresh folder per test, kept when the test fails.
 class Sandbox {
  public:
-  Sandbox() {
-    std::string t = (fs::temp_directory_path() / "dynopt_cli_XXXXXX").string();
-    dir_ = mkdtemp(t.data());
-  }
-  ~Sandbox() {
-    std::error_code ec;
-    if (!::testing::Test::HasFailure()) fs::remove_all(dir_, ec);
-  }
-  const fs::path& dir() const { return dir_; }
-  void write(const std::string& name, const std::string& text) const {
-    const fs::path p = dir_ / name;
-    fs::create_directories(p.parent_path());
-    std::ofstream(p) << text;
-  }
+  const fs::path& dir() const { return tmp_.path; }
+  void write(const std::string& name, const std::string& text) const { tmp_.write(name, text); }
   /// Runs `dynopt ARGS` in the sandbox (ARGS is shell text).
   Result run(const std::string& args) const {
-    const std::string cmd = "cd '" + dir_.string() + "' && '" + std::string(DYNOPT_BINARY) + "' " +
-                            args + " >_stdout.txt 2>_stderr.txt";
-    const int st = std::system(cmd.c_str());
-    Result r;
-    r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    r.out = slurp(dir_ / "_stdout.txt");
-    r.err = slurp(dir_ / "_stderr.txt");
-    return r;
+    return dynopt::test_support::runDynopt(dir(), args);
   }
   /// Every folder below the sandbox (results, temporaries...).
   std::vector<std::string> folders() const {
     std::vector<std::string> f;
-    for (const auto& e : fs::recursive_directory_iterator(dir_))
-      if (e.is_directory()) f.push_back(fs::relative(e.path(), dir_).string());
+    for (const auto& e : fs::recursive_directory_iterator(dir()))
+      if (e.is_directory()) f.push_back(fs::relative(e.path(), dir()).string());
     return f;
   }
   nlohmann::json summary(const std::string& run_dir) const {
-    return nlohmann::json::parse(slurp(dir_ / run_dir / "summary.json"));
+    return nlohmann::json::parse(slurp(dir() / run_dir / "summary.json"));
   }
 
  private:
-  fs::path dir_;
+  dynopt::test_support::TempDir tmp_;
 };
 
-const std::string kBase = R"(name: di
-plant: { type: double_integrator }
-problem:
-  time: { initial: 0.0, final: 1.0 }
-  initial: { x: 0.0, v: 0.0 }
-  final: { x: 1.0, v: 0.0 }
-  costs:
-    - { type: control_effort, weight: 1.0 }
-transcription: { type: trapezoidal, intervals: 20 }
-solver: { type: ipopt, hessian: exact }
-output: { dir: results/di }
-)";
+const std::string kBase = dynopt::test_support::doubleIntegratorTask(
+    "transcription: { type: trapezoidal, intervals: 20 }\n"
+    "solver: { type: ipopt, hessian: exact }\n"
+    "output: { dir: results/di }\n");
 
 /// kBase with `from` replaced by `to` (which must occur).
 std::string edit(const std::string& from, const std::string& to, std::string text = kBase) {

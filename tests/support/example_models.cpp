@@ -1,4 +1,4 @@
-#include "bodies/skeleton/example_models.hpp"
+#include "tests/support/example_models.hpp"
 
 #include <cmath>
 

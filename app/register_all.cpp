@@ -1,11 +1,12 @@
-#include "tasks/register/register_all.hpp"
+/// \file register_all.cpp
+#include "app/register_all.hpp"
 
 #include "engine/components/register_engine.hpp"
-#include "tasks/examples/register_examples.hpp"
 #include "speech/jaw/register_speech.hpp"
+#include "tasks/examples/register_examples.hpp"
 #include "tasks/musculoskeletal/register_musculoskeletal.hpp"
 
-namespace dynopt {
+namespace dynopt::app {
 
 void registerAll(RegistrySet& reg) {
   registerEngine(reg);
@@ -14,4 +15,4 @@ void registerAll(RegistrySet& reg) {
   speech::registerSpeech(reg);
 }
 
-}  // namespace dynopt
+}  // namespace dynopt::app

@@ -8,7 +8,7 @@
 
 #include "engine/function/derivative_check.hpp"
 #include "engine/transcription/shooting.hpp"
-#include "tests/engine/shooting/shooting_problems.hpp"
+#include "tests/support/shooting_problems.hpp"
 
 using namespace dynopt;
 using namespace dynopt::shooting_test;

@@ -8,7 +8,7 @@
 #include "engine/core/timer.hpp"
 #include "engine/integration/cvodes_integrator.hpp"
 #include "engine/ocp/functions.hpp"
-#include "tests/engine/shooting/shooting_problems.hpp"
+#include "tests/support/shooting_problems.hpp"
 
 using namespace dynopt;
 using namespace dynopt::shooting_test;

@@ -7,22 +7,12 @@
 
 #include "engine/solver/ipopt_solver.hpp"
 #include "engine/transcription/shooting.hpp"
-#include "tests/engine/shooting/shooting_problems.hpp"
+#include "tests/support/shooting_problems.hpp"
 
 using namespace dynopt;
 using namespace dynopt::shooting_test;
 
 namespace {
-
-IpoptOptions lbfgs() {
-  IpoptOptions o;
-  o.hessian = HessianMode::LimitedMemory;
-  o.tolerance = 1e-9;
-  o.bound_relax_factor = 0.0;
-  o.progress = false;
-  o.max_iterations = 1000;
-  return o;
-}
 
 struct Solved {
   NlpResult r;

@@ -1,4 +1,5 @@
-// Known-answer optimal-control problems solved by direct collocation, built in C++.
+// Known-answer optimal-control problems solved by direct collocation (engine/transcription/
+// collocation.hpp), built in C++; the assembled NLP's derivatives are in affine_nlp_test.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -78,23 +79,6 @@ TEST(Brachistochrone, BothSchemesReachAnalyticTime) {
     }
 }
 
-#include "engine/function/derivative_check.hpp"
-#include <random>
-
-TEST(Derivatives, AssembledNlpMatchesFiniteDifferences) {
-  for (const Problem& p : {doubleIntegrator(), brachistochrone()})
-    for (auto s : {CollocationScheme::Trapezoidal, CollocationScheme::HermiteSimpson}) {
-      DirectCollocation dc(p, {s, 6});
-      std::vector<double> z(dc.nlp().numVariables());
-      dc.nlp().startPoint(z.data());
-      std::mt19937 rng(3);
-      std::uniform_real_distribution<double> U(-0.3, 0.3);
-      for (auto& v : z) v += U(rng);
-      const auto r = checkNlp(dc.nlp(), z);
-      EXPECT_TRUE(r.ok(1e-6)) << r.max_error << " at " << r.worst << " missing " << r.missing;
-    }
-}
-
 TEST(Goddard, CollocationReachesCopsOptimum) {
   // With the BFGS limited-memory update Ipopt crawls along Goddard's singular arc (3000
   // iterations at J = -1.0123); the SR1 update with the monotone barrier converges in ~60-80.
@@ -123,21 +107,6 @@ TEST(BrysonDenham, PathConstrainedOptimum) {
     for (auto h : {HessianMode::Exact, HessianMode::LimitedMemory}) {
       const double J = solveObjective(p, s, 100, h);
       EXPECT_NEAR(J, 4.0, 4.0 * 2e-3) << static_cast<int>(s) << " " << static_cast<int>(h);
-    }
-}
-
-TEST(Derivatives, GoddardAndPathConstraintNlp) {
-  for (const Problem& p : {goddard(), brysonDenham()})
-    for (auto s : {CollocationScheme::Trapezoidal, CollocationScheme::HermiteSimpson}) {
-      DirectCollocation dc(p, {s, 5});
-      std::vector<double> z(dc.nlp().numVariables());
-      dc.nlp().startPoint(z.data());
-      // small perturbations: Goddard's drag grows like exp(-500 (h - 1))
-      std::mt19937 rng(5);
-      std::uniform_real_distribution<double> U(-0.003, 0.003);
-      for (auto& v : z) v += U(rng);
-      const auto r = checkNlp(dc.nlp(), z);
-      EXPECT_TRUE(r.ok(1e-6)) << r.max_error << " at " << r.worst << " missing " << r.missing;
     }
 }
 

@@ -1,7 +1,6 @@
 #pragma once
-#include "tests/support/example_problems.hpp"
 /// \file shooting_problems.hpp
-/// Test plants and problems shared by the shooting tests and `bench_shooting`.
+/// Test plants and problems shared by the integrator and shooting tests and `bench_shooting`.
 #include <cmath>
 #include <memory>
 #include <string>
@@ -10,7 +9,9 @@
 #include "engine/ocp/functions.hpp"
 #include "engine/ocp/kernel_plant.hpp"
 #include "engine/ocp/problem.hpp"
+#include "engine/solver/ipopt_solver.hpp"
 #include "tasks/examples/example_plants.hpp"
+#include "tests/support/example_problems.hpp"
 
 namespace dynopt::shooting_test {
 
@@ -60,6 +61,18 @@ inline PlantPtr makeOscillator() {
       std::vector<VariableInfo>{variable("x", "m", -10, 10), variable("v", "m/s", -10, 10)},
       std::vector<VariableInfo>{variable("u", "m/s^2", -10, 10)}, std::vector<VariableInfo>{},
       "harmonic oscillator (test)");
+}
+
+/// Ipopt with the limited-memory Hessian (shooting has no exact one), tolerance 1e-9, exact
+/// bounds, quiet: the settings of the shooting known-answer tests and `bench_shooting`.
+inline IpoptOptions lbfgs() {
+  IpoptOptions o;
+  o.hessian = HessianMode::LimitedMemory;
+  o.tolerance = 1e-9;
+  o.bound_relax_factor = 0.0;
+  o.progress = false;
+  o.max_iterations = 1000;
+  return o;
 }
 
 // The known-answer problems are shared with the collocation tests (tests/support).

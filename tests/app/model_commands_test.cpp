@@ -1,0 +1,171 @@
+// The commands on model files, run as the real `dynopt` process: `check MODEL.yaml` (the
+// summary), `simulate` (its files, controls and initial-state files, bad input: exit 2 and
+// nothing written) and `import-osim` (wired to the converter).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include "engine/io/table_io.hpp"
+#include "tasks/musculoskeletal/musculoskeletal_setup.hpp"
+#include "tasks/musculoskeletal/static_equilibrium.hpp"
+#include "tests/support/cli.hpp"
+#include "tests/support/temp_dir.hpp"
+
+using namespace dynopt;
+using namespace dynopt::tasks;
+using dynopt::test_support::CliResult;
+using dynopt::test_support::runDynopt;
+using dynopt::test_support::slurp;
+using dynopt::test_support::TempDir;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kModels = fs::path(DYNOPT_SOURCE_DIR) / "configs" / "models";
+const fs::path kFull = kModels / "fullbody_23dof_54mus.yaml";
+const fs::path kPlanar = kModels / "planar_10dof_18mus.yaml";
+
+#define REQUIRE_MODEL(path)                                                      \
+  if (!fs::exists(path)) GTEST_SKIP() << "model file " << (path) << " is absent (skipped)"
+
+}  // namespace
+
+TEST(MusculoskeletalCli, CheckReportsTheFullBodyModel) {
+  REQUIRE_MODEL(kFull);
+  TempDir d;
+  const CliResult r = runDynopt(d.path, "check '" + kFull.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("coordinates: 23\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("muscles: 54 "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("contacts: 10\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("muscle regions: 24 right leg, 24 left leg, 6 trunk"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("path surrogates: 54, max length error"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("total mass: 75.16"), std::string::npos) << r.out;
+  // --set only applies to tasks
+  EXPECT_EQ(runDynopt(d.path, "check '" + kFull.string() + "' --set name=x").code, 2);
+}
+
+TEST(MusculoskeletalCli, SimulatePlanarModelWritesItsFiles) {
+  REQUIRE_MODEL(kPlanar);
+  TempDir d;
+  const CliResult r =
+      runDynopt(d.path, "simulate '" + kPlanar.string() + "' --constant 0.05 --duration 0.1 -o sim");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("simulate: t = 0.1 of 0.1 s (100 %)"), std::string::npos) << r.err;
+  for (const char* f : {"states.csv", "controls.csv", "solution.sto", "grf.csv",
+                        "muscle_forces.csv", "summary.json", "config.resolved.yaml"})
+    EXPECT_TRUE(fs::exists(d.path / "sim" / f)) << f;
+  const Table states = readTable(d.path / "sim" / "states.csv");
+  EXPECT_EQ(states.rows(), 21);  // 0, 0.005, ..., 0.1 s
+  EXPECT_EQ(states.columns.size(), 1u + 2 * 10 + 2 * 18);
+  EXPECT_DOUBLE_EQ(states.data(states.rows() - 1, 0), 0.1);
+  const Table grf = readTable(d.path / "sim" / "grf.csv");
+  EXPECT_EQ(grf.columns[1], "grf/right/x");
+  EXPECT_EQ(grf.rows(), 21);
+  const Table mf = readTable(d.path / "sim" / "muscle_forces.csv");
+  EXPECT_EQ(mf.columns.size(), 1u + 18);
+  // the model falls from its default pose: the pelvis height decreases, forces stay finite
+  const int ty = static_cast<int>(std::find(states.columns.begin(), states.columns.end(),
+                                            "q/pelvis_ty") - states.columns.begin());
+  ASSERT_LT(ty, static_cast<int>(states.columns.size()));
+  EXPECT_LT(states.data(20, ty), states.data(0, ty));
+  EXPECT_TRUE(mf.data.allFinite());
+  EXPECT_NE(slurp(d.path / "sim" / "summary.json").find("\"status\": \"simulated\""),
+            std::string::npos);
+  // never overwritten without --force
+  EXPECT_EQ(runDynopt(d.path, "simulate '" + kPlanar.string() + "' --constant 0.05 --duration "
+                              "0.01 -o sim").code,
+            2);
+  // --on-ground: the contacts carry the body weight at the start
+  const CliResult g = runDynopt(d.path, "simulate '" + kPlanar.string() +
+                                         "' --constant 0.05 --duration 0.01 --on-ground -o ground");
+  ASSERT_EQ(g.code, 0) << g.err;
+  const Table g0 = readTable(d.path / "ground" / "grf.csv");
+  EXPECT_NEAR(g0.data(0, 8), 75.1646 * 9.80665, 1e-3);  // grf/total/y at t = 0
+}
+
+TEST(MusculoskeletalCli, SimulateFromAControlsFileAndInitialState) {
+  REQUIRE_MODEL(kPlanar);
+  TempDir d;
+  const MusculoskeletalSetup s = loadMusculoskeletalSetup(kPlanar.string(), {});
+  // excitations ramping from 0.02 to 0.3; the initial pose lowered onto the ground
+  std::ofstream c(d.path / "controls.csv");
+  c << "time";
+  for (const auto& m : s.model.muscles) c << "," << m.name;
+  c << ",unrelated\n";
+  for (double t : {0.0, 0.02, 0.05}) {
+    c << t;
+    for (size_t m = 0; m < s.model.muscles.size(); ++m) c << "," << 0.02 + 5.6 * t;
+    c << ",7\n";
+  }
+  c.close();
+  const Eigen::VectorXd q = lowerOntoGround(s, s.skeleton.defaultCoordinates(), 1e-3);
+  std::ofstream ini(d.path / "initial.csv");
+  ini << "time";
+  for (int j = 0; j < 10; ++j) ini << "," << s.plant->states()[j].name;
+  ini << "\n0";
+  for (int j = 0; j < 10; ++j) ini << "," << formatValue(q[j]);
+  ini << "\n";
+  ini.close();
+  const CliResult r = runDynopt(d.path, "simulate '" + kPlanar.string() +
+                                   "' --controls controls.csv --initial initial.csv --duration "
+                                   "0.05 --step 0.01 -o sim");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("ignored 1 column(s) that name no muscle: unrelated"), std::string::npos)
+      << r.err;
+  const Table u = readTable(d.path / "sim" / "controls.csv");
+  ASSERT_EQ(u.rows(), 6);
+  EXPECT_NEAR(u.data(1, 1), 0.02 + 5.6 * 0.01, 1e-12);
+  EXPECT_NEAR(u.data(5, 1), 0.3, 1e-12);
+  const Table grf = readTable(d.path / "sim" / "grf.csv");
+  EXPECT_GT(grf.data(0, 8), 0.0);  // grf/total/y: on the ground from the start
+  const Table x = readTable(d.path / "sim" / "states.csv");
+  EXPECT_NEAR(x.data(0, 1 + 1), q[1], 1e-12);
+}
+
+TEST(MusculoskeletalCli, SimulateRejectsBadInput) {
+  REQUIRE_MODEL(kPlanar);
+  TempDir d;
+  const std::string m = "'" + kPlanar.string() + "'";
+  CliResult r = runDynopt(d.path, "simulate " + m + " --constant 0.1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("missing --duration"), std::string::npos) << r.err;
+  r = runDynopt(d.path, "simulate " + m + " --duration 0.1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--controls FILE or --constant VALUE"), std::string::npos) << r.err;
+  r = runDynopt(d.path, "simulate " + m + " --constant 1.5 --duration 0.1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("outside [0, 1]"), std::string::npos) << r.err;
+  std::ofstream(d.path / "partial.csv") << "time,e/soleus_r\n0,0.1\n";
+  r = runDynopt(d.path, "simulate " + m + " --controls partial.csv --duration 0.1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("partial.csv: no excitation column for 17 muscle(s)"), std::string::npos)
+      << r.err;
+  r = runDynopt(d.path, "simulate " + m + " --constant 0.1 --duraton 0.1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("did you mean '--duration'?"), std::string::npos) << r.err;
+  std::ofstream(d.path / "task.yaml") << "name: x\nplant: { type: double_integrator }\n";
+  r = runDynopt(d.path, "simulate task.yaml --constant 0.1 --duration 0.1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("not a model file"), std::string::npos) << r.err;
+  for (const auto& e : fs::directory_iterator(d.path))
+    EXPECT_FALSE(e.is_directory()) << "wrote " << e.path();
+}
+
+TEST(MusculoskeletalCli, ImportOsimIsWired) {
+  const fs::path osim = fs::path(DYNOPT_SOURCE_DIR) / ".." / "shared" / "data" / "opensim" /
+                        "gait10dof18musc.osim";
+  if (!fs::exists(osim)) GTEST_SKIP() << osim << " is absent";
+  TempDir d;
+  CliResult r = runDynopt(d.path, "import-osim '" + osim.string() + "' -o planar.yaml --add-foot-contacts");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(d.path / "planar.yaml"));
+  r = runDynopt(d.path, "check planar.yaml");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("coordinates: 10\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("contacts: 10\n"), std::string::npos) << r.out;
+  EXPECT_EQ(runDynopt(d.path, "import-osim").code, 2);
+}

@@ -1,0 +1,248 @@
+// The registered costs and constraints (engine/components/goals.hpp) on the double integrator:
+// known answers of each cost, normalisations, periodic maps, endpoint values, bounds on plant
+// outputs, point constraints with collocation and multiple shooting, and their errors located
+// at their key.
+#include "engine/components/goals.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <Eigen/Dense>
+
+#include "tests/support/task_fixture.hpp"
+
+using namespace dynopt;
+using dynopt::test_support::TaskFixture;
+
+namespace {
+
+const std::string& kDi = dynopt::test_support::doubleIntegratorHs();
+
+class GoalsTest : public TaskFixture {};
+
+/// min int_0^1 u^2 dt, x'' = u, rest to rest from 0 to 1 with x(1/2) = c. The costate of v is
+/// continuous, so u is continuous and piecewise linear with a slope jump at t = 1/2:
+/// u = a0 + a1 t on [0, 1/2], u = u_h + b1 s (s = t - 1/2) after it.
+double interiorPositionCost(double c) {
+  // unknowns a0, a1, b1: x(1/2) = c, v(1) = 0, x(1) = 1
+  Eigen::Matrix3d A;
+  Eigen::Vector3d b(c, 0.0, 1.0);
+  // x_h = a0/8 + a1/48, v_h = a0/2 + a1/8, u_h = a0 + a1/2
+  A << 1.0 / 8, 1.0 / 48, 0.0,                                        // x_h
+      1.0 / 2 + 1.0 / 2, 1.0 / 8 + 1.0 / 4, 1.0 / 8,                  // v_h + u_h/2 + b1/8
+      1.0 / 8 + 1.0 / 4 + 1.0 / 8, 1.0 / 48 + 1.0 / 16 + 1.0 / 16, 1.0 / 48;  // x(1)
+  const Eigen::Vector3d s = A.colPivHouseholderQr().solve(b);
+  const double a0 = s[0], a1 = s[1], b1 = s[2], uh = a0 + a1 / 2, h = 0.5;
+  const double j1 = a0 * a0 * h + a0 * a1 * h * h + a1 * a1 * h * h * h / 3;
+  const double j2 = uh * uh * h + uh * b1 * h * h + b1 * b1 * h * h * h / 3;
+  return j1 + j2;
+}
+
+}  // namespace
+
+TEST_F(GoalsTest, ControlEffortKnownAnswer) {
+  const Solution s = solve(kDi);
+  EXPECT_TRUE(s.converged) << s.status;
+  EXPECT_NEAR(s.objective, 12.0, 1e-7);
+  ASSERT_EQ(s.cost_terms.size(), 1u);
+  EXPECT_EQ(s.cost_terms[0].first, "control_effort");
+}
+
+TEST_F(GoalsTest, IntegralOfSquareMatchesControlEffort) {
+  const Solution s = solve(kDi, {"problem.costs=[{type: integral_of_square, variables: [u]}]"});
+  EXPECT_NEAR(s.objective, 12.0, 1e-7);
+}
+
+TEST_F(GoalsTest, NormalisationByDurationAndDisplacement) {
+  // T = 2 s, distance 1 m: J = 12 / T^3 = 1.5; by duration 0.75
+  Solution s = solve(kDi, {"problem.time.final=2.0", "problem.costs[0].normalise=duration"});
+  EXPECT_NEAR(s.objective, 0.75, 1e-7);
+  // distance 2 m in 1 s: J = 12 * 4 = 48; by displacement x(tf) - x(0) = 2 -> 24
+  s = solve(kDi, {"problem.final.x=2.0", "problem.costs[0].normalise=displacement",
+                  "problem.costs[0].displacement.state=x"});
+  EXPECT_NEAR(s.objective, 24.0, 1e-6);
+  EXPECT_NE(buildError(kDi, {"problem.costs[0].normalise=displacement"})
+                .find("problem.costs[0].displacement.state: required when normalise is "
+                      "'displacement'"),
+            std::string::npos);
+}
+
+TEST_F(GoalsTest, PeriodicMapWithSignAndOffset) {
+  // x(tf) = x(0) + 1 and v(tf) = -v(0) = 0 replace the final bounds: same answer J* = 12
+  const Solution s =
+      solve(kDi, {"problem.final={}",
+                  "problem.endpoint_constraints=[{type: periodic, map: [{from: x, to: x, offset: "
+                  "1}, {from: v, to: v, sign: -1}]}]"});
+  EXPECT_TRUE(s.converged);
+  EXPECT_NEAR(s.objective, 12.0, 1e-7);
+  const auto& tr = s.trajectory;
+  EXPECT_NEAR(tr.states(tr.size() - 1, 0), 1.0, 1e-8);
+}
+
+TEST_F(GoalsTest, EndpointValueConstraintAndCost) {
+  Solution s = solve(kDi, {"problem.final={v: 0.0}",
+                           "problem.endpoint_constraints=[{type: endpoint_value, variable: x, "
+                           "lower: 1.0, upper: 1.0}]"});
+  EXPECT_NEAR(s.objective, 12.0, 1e-7);
+  // the final position as a cost (weight 1) next to the effort: min int u^2 + 10 x(1)... with
+  // x(1) free and v(1) = 0: x moves backwards; just check the term is reported and consistent
+  s = solve(kDi,
+            {"problem.final={v: 0.0}",
+             "problem.costs[1]={type: endpoint_value, variable: x, weight: -1.0, name: reach}"});
+  ASSERT_EQ(s.cost_terms.size(), 2u);
+  EXPECT_EQ(s.cost_terms[1].first, "reach");
+  EXPECT_NEAR(s.cost_terms[1].second, -s.trajectory.states(s.trajectory.size() - 1, 0), 1e-10);
+  // min int u^2 - x(1): x(1) = 1/12 maximises -(12 x^2) + x, J = -1/48
+  EXPECT_NEAR(s.objective, -1.0 / 48.0, 1e-8);
+}
+
+TEST_F(GoalsTest, PathBoundOnAPlantOutput) {
+  // Bryson-Denham-like bound on kinetic energy v^2/2 <= 0.5 (|v| <= 1) while moving 1 m in 1 s:
+  // feasible only with v = 1 throughout the interior, so the bound must bind.
+  const Solution free = solve(kDi);
+  const Solution s = solve(kDi, {"problem.path_constraints=[{type: bounds, variable: "
+                                 "kinetic_energy, upper: 0.6}]"});
+  EXPECT_TRUE(s.converged);
+  EXPECT_GT(s.objective, free.objective + 1.0);
+  for (int i = 0; i < s.trajectory.size(); i += 2)  // mesh points (HS interleaves midpoints)
+    EXPECT_LE(0.5 * std::pow(s.trajectory.states(i, 1), 2), 0.6 + 1e-8);
+}
+
+TEST_F(GoalsTest, PlantOutputCostIntegratesPower) {
+  // int u v dt = [v^2/2] from 0 to 1 = 0 for rest-to-rest at any feasible point (up to the
+  // quadrature error, which the optimiser may exploit a little)
+  const Solution s = solve(kDi, {"problem.costs[1]={type: plant_output, output: power, weight: "
+                                 "1.0}",
+                                 "transcription.intervals=40"});
+  ASSERT_EQ(s.cost_terms.size(), 2u);
+  EXPECT_EQ(s.cost_terms[1].first, "plant_output");
+  EXPECT_NEAR(s.cost_terms[1].second, 0.0, 1e-5);
+  EXPECT_NEAR(s.objective, 12.0, 1e-5);
+  // an output's value at t0 or tf is an endpoint_value (kinetic energy at rest: 0); the retired
+  // `at` of plant_output says so at its key
+  const Solution e = solve(kDi, {"problem.costs[1]={type: endpoint_value, variable: "
+                                 "kinetic_energy, at: final}"});
+  EXPECT_NEAR(e.cost_terms[1].second, 0.0, 1e-12);
+  EXPECT_NE(buildError(kDi, {"problem.costs[1]={type: plant_output, output: kinetic_energy, "
+                             "at: final}"})
+                .find("problem.costs[1].at: 'at' is no longer a key here: plant_output is the "
+                      "integral of the output over the motion; for its value at t0 or tf use "
+                      "{type: endpoint_value"),
+            std::string::npos);
+}
+
+TEST(PointConstraintKnownAnswer, FormulaReducesToTheFreeOptimum) {
+  EXPECT_NEAR(interiorPositionCost(0.5), 12.0, 1e-12);
+}
+
+TEST_F(GoalsTest, PointBoundsReadWriteAndSchema) {
+  const LoadedTask t = task(kDi, {"problem.point_constraints=[{type: bounds, variable: x, at: 0.5, "
+                             "lower: 0.7, upper: 0.7}]"});
+  ASSERT_EQ(t.config.problem.point_constraints.size(), 1u);
+  const auto& c = t.config.problem.point_constraints[0].as<PointBoundsConfig>();
+  EXPECT_EQ(c.variable, "x");
+  EXPECT_EQ(c.at, 0.5);
+  EXPECT_NE(resolvedYaml(t.config).find("point_constraints"), std::string::npos);
+  // the resolved YAML reads back to the same config
+  const LoadedTask again = readTask(parseYaml(resolvedYaml(t.config), "r.yaml"), reg, "r.yaml");
+  EXPECT_EQ(again.config, t.config);
+  bool listed = false;
+  for (const auto* r : reg.all()) listed = listed || r->kind() == "point_constraint";
+  EXPECT_TRUE(listed);
+}
+
+TEST_F(GoalsTest, PointBoundsErrorsPointAtTheirKey) {
+  EXPECT_NE(buildError(kDi, {"problem.point_constraints=[{type: bounds, variable: xx, at: 0.5, upper: 1}]"})
+                .find("problem.point_constraints[0].variable: no state, control or output "
+                      "matches 'xx' (did you mean 'x'?)"),
+            std::string::npos);
+  EXPECT_NE(buildError(kDi, {"problem.point_constraints=[{type: bounds, variable: powr, upper: 1}]"})
+                .find("problem.point_constraints[0].variable: no state, control or output "
+                      "matches 'powr' (did you mean 'power'?)"),
+            std::string::npos);
+  // the retired spelling `output: NAME` fails at its key and says how to write it now
+  EXPECT_NE(buildError(kDi, {"problem.point_constraints=[{type: bounds, output: power, upper: 1}]"})
+                .find(":1:43: problem.point_constraints[0].output: 'output' is no longer a key "
+                      "here: name the plant output with 'variable'"),
+            std::string::npos)
+      << buildError(kDi, {"problem.point_constraints=[{type: bounds, output: power, upper: 1}]"});
+  EXPECT_NE(buildError(kDi, {"problem.point_constraints=[{type: bounds, upper: 1}]"})
+                .find("problem.point_constraints[0].variable: missing required key 'variable'"),
+            std::string::npos)
+      << buildError(kDi, {"problem.point_constraints=[{type: bounds, upper: 1}]"});
+  EXPECT_NE(buildError(kDi, {"problem.point_constraints=[{type: bounds, variable: x, at: 1.5, upper: 1}]"})
+                .find("problem.point_constraints[0].at"),
+            std::string::npos);
+  EXPECT_NE(buildError(kDi, {"problem.point_constraints=[{type: bounds, variable: x, lower: 2, upper: 1}]"})
+                .find("lower exceeds upper"),
+            std::string::npos);
+  EXPECT_NE(buildError(kDi, {"problem.point_constraints=[{type: bounds, variable: x}]"})
+                .find("give a finite lower and/or upper bound"),
+            std::string::npos);
+  // not on the collocation grid (10 Hermite-Simpson intervals: grid step 0.05, 0.53 is no grid point)
+  EXPECT_NE(buildError(kDi, {"problem.point_constraints=[{type: bounds, variable: x, at: 0.53, upper: 1}]"})
+                .find("is not on the collocation grid"),
+            std::string::npos)
+      << buildError(kDi, {"problem.point_constraints=[{type: bounds, variable: x, at: 0.53, upper: 1}]"});
+  EXPECT_NE(buildError(kDi, {"problem.point_constraints=[{type: boundz, variable: x}]"})
+                .find("did you mean 'bounds'?"),
+            std::string::npos);
+}
+
+TEST_F(GoalsTest, PointBoundsCollocationKnownAnswer) {
+  const double c = 0.7;
+  for (const char* tr : {"hermite_simpson", "trapezoidal"}) {
+    const Solution s = solve(kDi, {"problem.point_constraints=[{type: bounds, variable: x, at: 0.5, "
+                              "lower: 0.7, upper: 0.7}]",
+                              std::string("transcription.type=") + tr,
+                              "transcription.intervals=40"});
+    ASSERT_TRUE(s.converged) << tr << " " << s.status;
+    // Hermite-Simpson is exact for the piecewise cubic optimum; trapezoidal to O(h^2)
+    EXPECT_NEAR(s.objective, interiorPositionCost(c),
+                std::string(tr) == "hermite_simpson" ? 1e-6 : 2e-2 * interiorPositionCost(c))
+        << tr;
+    const auto& t = s.trajectory;
+    double x_half = NAN;
+    for (int i = 0; i < t.size(); ++i)
+      if (std::abs(t.time[i] - 0.5) < 1e-12) x_half = t.states(i, 0);
+    EXPECT_NEAR(x_half, c, 1e-8) << tr;
+  }
+  // an inequality on a plant output: kinetic energy at mid-motion <= 0.5 (v <= 1, the free
+  // optimum has v(1/2) = 1.5)
+  const Solution s = solve(kDi, {"problem.point_constraints=[{type: bounds, variable: kinetic_energy, "
+                            "at: 0.5, upper: 0.5}]"});
+  ASSERT_TRUE(s.converged);
+  EXPECT_GT(s.objective, 12.0 + 1.0);
+  double v_half = NAN;
+  for (int i = 0; i < s.trajectory.size(); ++i)
+    if (std::abs(s.trajectory.time[i] - 0.5) < 1e-12) v_half = s.trajectory.states(i, 1);
+  EXPECT_NEAR(v_half, 1.0, 1e-7);
+}
+
+TEST_F(GoalsTest, PointConstraintsAreDescribed) {
+  Study s(task(kDi, {"problem.point_constraints=[{type: bounds, variable: x, at: 0.5, lower: 0.6, "
+                "name: mid}]"}),
+          reg, [](const std::string&) {});
+  ASSERT_EQ(s.problem().point_constraints.size(), 1u);
+  EXPECT_EQ(s.problem().point_constraints[0].tau, 0.5);
+  EXPECT_NE(s.describe().find("point constraints (1):\n  mid: 1 row(s) at tau = 0.5"),
+            std::string::npos)
+      << s.describe();
+}
+
+TEST_F(GoalsTest, PointBoundsWithMultipleShooting) {
+  const double c = 0.7;
+  const Solution s = solve(kDi, {"problem.point_constraints=[{type: bounds, variable: x, at: 0.5, "
+                            "lower: 0.7, upper: 0.7}]",
+                            "transcription={type: multiple_shooting, intervals: 4, "
+                            "control_nodes: 41}",
+                            "solver.hessian=limited_memory", "solver.tolerance=1e-8"});
+  ASSERT_TRUE(s.converged) << s.status;
+  // piecewise-linear controls with a node at 1/2 represent the optimum exactly
+  EXPECT_NEAR(s.objective, interiorPositionCost(c), 1e-5);
+  double x_half = NAN;
+  for (int i = 0; i < s.trajectory.size(); ++i)
+    if (std::abs(s.trajectory.time[i] - 0.5) < 1e-12) x_half = s.trajectory.states(i, 0);
+  EXPECT_NEAR(x_half, c, 1e-6);
+}
