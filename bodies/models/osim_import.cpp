@@ -1,5 +1,9 @@
 /// \file osim_import.cpp
-/// OpenSim 4 XML importer (see osim_import.hpp).
+/// OpenSim 4 XML importer (see osim_import.hpp). About 600 lines in one file on purpose: one
+/// reader whose element parsers share its context (the file, line numbers, warnings) and its
+/// XML helpers, which a split would have to expose in a header. What the conversion adds to an
+/// import (contacts, fitting ranges, notes) is osim_conversion.cpp, the fibre-type table
+/// fibre_types.cpp.
 #include "bodies/models/osim_import.hpp"
 
 #include <tinyxml2.h>

@@ -29,33 +29,35 @@ void createTaskRegistries(RegistrySet& reg) {
   reg.registry<IpoptOptions, SolverContext>("solver");
 }
 
-PlantRegistry& plantRegistry(RegistrySet& reg) {
+namespace {
+/// The registry of one kind, after all task registries exist (so they keep their order).
+template <class Product, class Context>
+Registry<Product, Context>& taskRegistry(RegistrySet& reg, const char* kind) {
   createTaskRegistries(reg);
-  return reg.registry<PlantPtr, PlantContext>("plant");
+  return reg.registry<Product, Context>(kind);
+}
+}  // namespace
+
+PlantRegistry& plantRegistry(RegistrySet& reg) {
+  return taskRegistry<PlantPtr, PlantContext>(reg, "plant");
 }
 CostRegistry& costRegistry(RegistrySet& reg) {
-  createTaskRegistries(reg);
-  return reg.registry<CostTerm, GoalContext>("cost");
+  return taskRegistry<CostTerm, GoalContext>(reg, "cost");
 }
 PathConstraintRegistry& pathConstraintRegistry(RegistrySet& reg) {
-  createTaskRegistries(reg);
-  return reg.registry<PathConstraint, GoalContext>("path_constraint");
+  return taskRegistry<PathConstraint, GoalContext>(reg, "path_constraint");
 }
 EndpointConstraintRegistry& endpointConstraintRegistry(RegistrySet& reg) {
-  createTaskRegistries(reg);
-  return reg.registry<EndpointConstraint, GoalContext>("endpoint_constraint");
+  return taskRegistry<EndpointConstraint, GoalContext>(reg, "endpoint_constraint");
 }
 PointConstraintRegistry& pointConstraintRegistry(RegistrySet& reg) {
-  createTaskRegistries(reg);
-  return reg.registry<PointConstraint, GoalContext>("point_constraint");
+  return taskRegistry<PointConstraint, GoalContext>(reg, "point_constraint");
 }
 TranscriptionRegistry& transcriptionRegistry(RegistrySet& reg) {
-  createTaskRegistries(reg);
-  return reg.registry<TranscriptionPtr, TranscriptionContext>("transcription");
+  return taskRegistry<TranscriptionPtr, TranscriptionContext>(reg, "transcription");
 }
 SolverRegistry& solverRegistry(RegistrySet& reg) {
-  createTaskRegistries(reg);
-  return reg.registry<IpoptOptions, SolverContext>("solver");
+  return taskRegistry<IpoptOptions, SolverContext>(reg, "solver");
 }
 
 void TimeConfig::validate(const ConfigChecker& c) const {

@@ -1,3 +1,9 @@
+/// \file cvodes_integrator.cpp
+/// CvodesIntegrator (see cvodes_integrator.hpp): one CVODES session per sensitivity count, the
+/// C callbacks (right-hand side, dense Jacobian, forward-sensitivity right-hand side,
+/// quadratures and their sensitivities) and the integration over the control-node intervals.
+/// About 600 lines in one file on purpose: every part works on the private `Impl` (its
+/// buffers, counters and sessions), which a split would have to expose in a header.
 #include "engine/integration/cvodes_integrator.hpp"
 
 #include <cvodes/cvodes.h>

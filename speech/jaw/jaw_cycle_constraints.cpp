@@ -51,7 +51,9 @@ PointConstraint buildIncisorOpening(const IncisorOpeningConfig& c, const GoalCon
   }
   const double yc = c.closed_height ? *c.closed_height : outputAtDefaultPose(plant, out);
   PointConstraint pc;
-  pc.name = c.name.empty() ? "incisor_" + std::string(enumName(c.mode)) + "@" + formatNumber(c.at) : c.name;
+  pc.name = c.name.empty()
+                ? "incisor_" + std::string(enumName(c.mode)) + "@" + formatNumber(c.at)
+                : c.name;
   pc.tau = c.at;
   pc.fn = plant.outputs({out});
   if (c.mode == OpeningMode::Open) {

@@ -2,6 +2,7 @@
 // malformed tasks (exit 2, one located message, nothing written), solver limits (exit 3), the
 // results folder (complete, never overwritten without --force), `check` on every shipped
 // config, reruns of config.resolved.yaml, the known answers of configs/examples, Ctrl-C.
+// Over 600 lines because of the table of malformed tasks (badCases), one entry per message.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>

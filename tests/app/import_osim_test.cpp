@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "tests/support/model_files.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace dynopt {
@@ -18,16 +19,10 @@ namespace {
 namespace fs = std::filesystem;
 using test_support::slurp;
 
-const std::string kShared = std::string(DYNOPT_SOURCE_DIR) + "/../shared/data/opensim";
-const std::string kGait2354 = kShared + "/gait2354_simbody.osim";
-const std::string kGait10 = kShared + "/gait10dof18musc.osim";
-const std::string kJumper = kShared + "/jumper/DynamicJumperModel.osim";
-const std::string kModels = std::string(DYNOPT_SOURCE_DIR) + "/configs/models";
-
-#define SKIP_WITHOUT_SHARED()                                                                 \
-  if (!fs::exists(kGait2354))                                                                 \
-  GTEST_SKIP() << "OpenSim models not found at " << kShared                                   \
-               << " (../shared/data is not distributed with dynopt)"
+using test_support::kGait10;
+using test_support::kGait2354;
+using test_support::kJumper;
+using test_support::kModels;
 
 /// The exact arguments the shipped files were made with (see their headers).
 const std::vector<std::string> kFullbodyArgs = {

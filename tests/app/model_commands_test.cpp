@@ -11,6 +11,7 @@
 #include "tasks/musculoskeletal/musculoskeletal_setup.hpp"
 #include "tasks/musculoskeletal/static_equilibrium.hpp"
 #include "tests/support/cli.hpp"
+#include "tests/support/model_files.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using namespace dynopt;
@@ -23,12 +24,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path kModels = fs::path(DYNOPT_SOURCE_DIR) / "configs" / "models";
-const fs::path kFull = kModels / "fullbody_23dof_54mus.yaml";
-const fs::path kPlanar = kModels / "planar_10dof_18mus.yaml";
-
-#define REQUIRE_MODEL(path)                                                      \
-  if (!fs::exists(path)) GTEST_SKIP() << "model file " << (path) << " is absent (skipped)"
+const fs::path& kFull = test_support::kFullBodyModel;
+const fs::path& kPlanar = test_support::kPlanarModel;
 
 }  // namespace
 
@@ -51,8 +48,8 @@ TEST(MusculoskeletalCli, CheckReportsTheFullBodyModel) {
 TEST(MusculoskeletalCli, SimulatePlanarModelWritesItsFiles) {
   REQUIRE_MODEL(kPlanar);
   TempDir d;
-  const CliResult r =
-      runDynopt(d.path, "simulate '" + kPlanar.string() + "' --constant 0.05 --duration 0.1 -o sim");
+  const CliResult r = runDynopt(
+      d.path, "simulate '" + kPlanar.string() + "' --constant 0.05 --duration 0.1 -o sim");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("simulate: t = 0.1 of 0.1 s (100 %)"), std::string::npos) << r.err;
   for (const char* f : {"states.csv", "controls.csv", "solution.sto", "grf.csv",
@@ -160,7 +157,8 @@ TEST(MusculoskeletalCli, ImportOsimIsWired) {
                         "gait10dof18musc.osim";
   if (!fs::exists(osim)) GTEST_SKIP() << osim << " is absent";
   TempDir d;
-  CliResult r = runDynopt(d.path, "import-osim '" + osim.string() + "' -o planar.yaml --add-foot-contacts");
+  CliResult r = runDynopt(
+      d.path, "import-osim '" + osim.string() + "' -o planar.yaml --add-foot-contacts");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::exists(d.path / "planar.yaml"));
   r = runDynopt(d.path, "check planar.yaml");

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "bodies/skeleton/bullet_multibody.hpp"
-#include "tests/support/example_models.hpp"
 #include "bodies/skeleton/skeleton_algorithms.hpp"
 #include "bodies/skeleton/skeleton_derivatives.hpp"
+#include "tests/support/example_models.hpp"
 
 using namespace dynopt;
 using namespace dynopt::bodies;

@@ -15,22 +15,17 @@
 #include "bodies/paths/path_fitting.hpp"
 #include "bodies/skeleton/skeleton_algorithms.hpp"
 #include "engine/core/error.hpp"
+#include "tests/support/model_files.hpp"
 
 namespace dynopt::bodies {
 namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kShared = std::string(DYNOPT_SOURCE_DIR) + "/../shared/data/opensim";
-const std::string kGait2354 = kShared + "/gait2354_simbody.osim";
-const std::string kGait10 = kShared + "/gait10dof18musc.osim";
-const std::string kJumper = kShared + "/jumper/DynamicJumperModel.osim";
-const std::string kModels = std::string(DYNOPT_SOURCE_DIR) + "/configs/models";
-
-#define SKIP_WITHOUT_SHARED()                                                                 \
-  if (!fs::exists(kGait2354))                                                                 \
-  GTEST_SKIP() << "OpenSim models not found at " << kShared                                   \
-               << " (../shared/data is not distributed with dynopt)"
+using test_support::kGait10;
+using test_support::kGait2354;
+using test_support::kJumper;
+using test_support::kModels;
 
 bool isTrunk(const std::string& n) {
   return n.rfind("ercspn", 0) == 0 || n.rfind("intobl", 0) == 0 || n.rfind("extobl", 0) == 0;

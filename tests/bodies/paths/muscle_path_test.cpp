@@ -4,9 +4,9 @@
 #include <cmath>
 
 #include "bodies/paths/muscle_path.hpp"
-#include "tests/support/example_models.hpp"
-#include "engine/core/error.hpp"
 #include "bodies/skeleton/skeleton_algorithms.hpp"
+#include "engine/core/error.hpp"
+#include "tests/support/example_models.hpp"
 
 namespace dynopt::bodies {
 namespace {

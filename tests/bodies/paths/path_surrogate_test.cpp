@@ -8,8 +8,8 @@
 
 #include "bodies/paths/path_fitting.hpp"
 #include "bodies/paths/path_surrogate.hpp"
-#include "tests/support/example_models.hpp"
 #include "engine/core/error.hpp"
+#include "tests/support/example_models.hpp"
 
 namespace dynopt::bodies {
 namespace {

@@ -4,8 +4,8 @@
 /// Lagrangian reference for inverse dynamics.
 #include <random>
 
-#include "tests/support/example_models.hpp"
 #include "bodies/skeleton/skeleton_algorithms.hpp"
+#include "tests/support/example_models.hpp"
 
 namespace dynopt::bodies::test {
 

@@ -19,7 +19,12 @@ namespace {
 
 const std::string& kDi = dynopt::test_support::doubleIntegratorHs();
 
-class GoalsTest : public TaskFixture {};
+class GoalsTest : public TaskFixture {
+ protected:
+  /// The build error / the solution of the double integrator with these overrides.
+  std::string err(const std::vector<std::string>& sets) { return buildError(kDi, sets); }
+  Solution solved(const std::vector<std::string>& sets) { return solve(kDi, sets); }
+};
 
 /// min int_0^1 u^2 dt, x'' = u, rest to rest from 0 to 1 with x(1/2) = c. The costate of v is
 /// continuous, so u is continuous and piecewise linear with a slope jump at t = 1/2:
@@ -153,39 +158,39 @@ TEST_F(GoalsTest, PointBoundsReadWriteAndSchema) {
 }
 
 TEST_F(GoalsTest, PointBoundsErrorsPointAtTheirKey) {
-  EXPECT_NE(buildError(kDi, {"problem.point_constraints=[{type: bounds, variable: xx, at: 0.5, upper: 1}]"})
+  EXPECT_NE(err({"problem.point_constraints=[{type: bounds, variable: xx, at: 0.5, upper: 1}]"})
                 .find("problem.point_constraints[0].variable: no state, control or output "
                       "matches 'xx' (did you mean 'x'?)"),
             std::string::npos);
-  EXPECT_NE(buildError(kDi, {"problem.point_constraints=[{type: bounds, variable: powr, upper: 1}]"})
+  EXPECT_NE(err({"problem.point_constraints=[{type: bounds, variable: powr, upper: 1}]"})
                 .find("problem.point_constraints[0].variable: no state, control or output "
                       "matches 'powr' (did you mean 'power'?)"),
             std::string::npos);
   // the retired spelling `output: NAME` fails at its key and says how to write it now
-  EXPECT_NE(buildError(kDi, {"problem.point_constraints=[{type: bounds, output: power, upper: 1}]"})
+  EXPECT_NE(err({"problem.point_constraints=[{type: bounds, output: power, upper: 1}]"})
                 .find(":1:43: problem.point_constraints[0].output: 'output' is no longer a key "
                       "here: name the plant output with 'variable'"),
             std::string::npos)
-      << buildError(kDi, {"problem.point_constraints=[{type: bounds, output: power, upper: 1}]"});
-  EXPECT_NE(buildError(kDi, {"problem.point_constraints=[{type: bounds, upper: 1}]"})
+      << err({"problem.point_constraints=[{type: bounds, output: power, upper: 1}]"});
+  EXPECT_NE(err({"problem.point_constraints=[{type: bounds, upper: 1}]"})
                 .find("problem.point_constraints[0].variable: missing required key 'variable'"),
             std::string::npos)
-      << buildError(kDi, {"problem.point_constraints=[{type: bounds, upper: 1}]"});
-  EXPECT_NE(buildError(kDi, {"problem.point_constraints=[{type: bounds, variable: x, at: 1.5, upper: 1}]"})
+      << err({"problem.point_constraints=[{type: bounds, upper: 1}]"});
+  EXPECT_NE(err({"problem.point_constraints=[{type: bounds, variable: x, at: 1.5, upper: 1}]"})
                 .find("problem.point_constraints[0].at"),
             std::string::npos);
-  EXPECT_NE(buildError(kDi, {"problem.point_constraints=[{type: bounds, variable: x, lower: 2, upper: 1}]"})
+  EXPECT_NE(err({"problem.point_constraints=[{type: bounds, variable: x, lower: 2, upper: 1}]"})
                 .find("lower exceeds upper"),
             std::string::npos);
-  EXPECT_NE(buildError(kDi, {"problem.point_constraints=[{type: bounds, variable: x}]"})
+  EXPECT_NE(err({"problem.point_constraints=[{type: bounds, variable: x}]"})
                 .find("give a finite lower and/or upper bound"),
             std::string::npos);
-  // not on the collocation grid (10 Hermite-Simpson intervals: grid step 0.05, 0.53 is no grid point)
-  EXPECT_NE(buildError(kDi, {"problem.point_constraints=[{type: bounds, variable: x, at: 0.53, upper: 1}]"})
+  // not on the collocation grid (10 Hermite-Simpson intervals: grid step 0.05; 0.53 is off it)
+  EXPECT_NE(err({"problem.point_constraints=[{type: bounds, variable: x, at: 0.53, upper: 1}]"})
                 .find("is not on the collocation grid"),
             std::string::npos)
-      << buildError(kDi, {"problem.point_constraints=[{type: bounds, variable: x, at: 0.53, upper: 1}]"});
-  EXPECT_NE(buildError(kDi, {"problem.point_constraints=[{type: boundz, variable: x}]"})
+      << err({"problem.point_constraints=[{type: bounds, variable: x, at: 0.53, upper: 1}]"});
+  EXPECT_NE(err({"problem.point_constraints=[{type: boundz, variable: x}]"})
                 .find("did you mean 'bounds'?"),
             std::string::npos);
 }
@@ -193,7 +198,7 @@ TEST_F(GoalsTest, PointBoundsErrorsPointAtTheirKey) {
 TEST_F(GoalsTest, PointBoundsCollocationKnownAnswer) {
   const double c = 0.7;
   for (const char* tr : {"hermite_simpson", "trapezoidal"}) {
-    const Solution s = solve(kDi, {"problem.point_constraints=[{type: bounds, variable: x, at: 0.5, "
+    const Solution s = solved({"problem.point_constraints=[{type: bounds, variable: x, at: 0.5, "
                               "lower: 0.7, upper: 0.7}]",
                               std::string("transcription.type=") + tr,
                               "transcription.intervals=40"});
@@ -210,7 +215,7 @@ TEST_F(GoalsTest, PointBoundsCollocationKnownAnswer) {
   }
   // an inequality on a plant output: kinetic energy at mid-motion <= 0.5 (v <= 1, the free
   // optimum has v(1/2) = 1.5)
-  const Solution s = solve(kDi, {"problem.point_constraints=[{type: bounds, variable: kinetic_energy, "
+  const Solution s = solved({"problem.point_constraints=[{type: bounds, variable: kinetic_energy, "
                             "at: 0.5, upper: 0.5}]"});
   ASSERT_TRUE(s.converged);
   EXPECT_GT(s.objective, 12.0 + 1.0);
@@ -233,7 +238,7 @@ TEST_F(GoalsTest, PointConstraintsAreDescribed) {
 
 TEST_F(GoalsTest, PointBoundsWithMultipleShooting) {
   const double c = 0.7;
-  const Solution s = solve(kDi, {"problem.point_constraints=[{type: bounds, variable: x, at: 0.5, "
+  const Solution s = solved({"problem.point_constraints=[{type: bounds, variable: x, at: 0.5, "
                             "lower: 0.7, upper: 0.7}]",
                             "transcription={type: multiple_shooting, intervals: 4, "
                             "control_nodes: 41}",

@@ -23,6 +23,7 @@
 #include "tasks/musculoskeletal/musculoskeletal_setup.hpp"
 #include "tasks/musculoskeletal/register_musculoskeletal.hpp"
 #include "tasks/musculoskeletal/static_equilibrium.hpp"
+#include "tests/support/model_files.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using namespace dynopt;
@@ -32,12 +33,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path kModels = fs::path(DYNOPT_SOURCE_DIR) / "configs" / "models";
-const fs::path kFull = kModels / "fullbody_23dof_54mus.yaml";
-const fs::path kPlanar = kModels / "planar_10dof_18mus.yaml";
-
-#define REQUIRE_MODEL(path)                                                      \
-  if (!fs::exists(path)) GTEST_SKIP() << "model file " << (path) << " is absent (skipped)"
+const fs::path& kFull = test_support::kFullBodyModel;
+const fs::path& kPlanar = test_support::kPlanarModel;
 
 /// Setups are loaded once per model and option set (the YAML parse and hash checks take a
 /// moment for the full body).
@@ -205,7 +202,7 @@ TEST_F(MusculoskeletalTask, TaskFileBuildsThePlantRelativeToItself) {
                                           "  reserve_optimal_force: 50\n"
                                           "  min_excitation: 0.01\n",
                                      "  point_constraints:\n"
-                                     "    - { type: bounds, variable: com/y, at: 0.5, lower: 0.8 }\n"),
+                                     "  - {type: bounds, variable: com/y, at: 0.5, lower: 0.8}\n"),
                             d.path / "task.yaml");
   Study s(t, reg, [](const std::string&) {});
   EXPECT_EQ(s.plant().numControls(), 18 + 3);  // excitations + pelvis_tilt, _tx, _ty reserves
