@@ -650,10 +650,10 @@ MusculoskeletalPlant::MusculoskeletalPlant(const ModelDescription& model,
       }
   c->nr = static_cast<int>(c->reserve_coord.size());
   c->reserve_scale = opt.reserve_optimal_force;
-  const std::string mm = opt.metabolic_model.empty() ? model.metabolics.model : opt.metabolic_model;
-  if (mm != "bhargava2004" && mm != "umberger2003")
-    throw InputError("metabolic model '" + mm + "': expected bhargava2004 or umberger2003");
-  c->umberger = mm == "umberger2003";
+  const MetabolicModel mm = opt.metabolic_model != MetabolicModel::ModelFile
+                                ? opt.metabolic_model
+                                : metabolicModelNamed(model.metabolics.model);
+  c->umberger = mm == MetabolicModel::Umberger2003;
   c->basal = model.metabolics.basal_rate * c->skel.totalMass();
 
   // variables
@@ -730,7 +730,7 @@ std::string MusculoskeletalPlant::summary() const {
   os << "musculoskeletal plant: " << core_->nq << " coordinates, " << core_->nm << " muscles, "
      << core_->nc << " contacts, " << core_->nr << " reserve actuators, mass "
      << core_->skel.totalMass() << " kg, metabolics "
-     << (core_->umberger ? "umberger2003" : "bhargava2004")
+     << enumName(core_->umberger ? MetabolicModel::Umberger2003 : MetabolicModel::Bhargava2004)
      << (core_->implicit ? ", implicit multibody dynamics" : "");
   if (core_->ne < core_->nm) os << ", " << core_->nm - core_->ne << " rigid tendons";
   return os.str();

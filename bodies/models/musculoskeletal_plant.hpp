@@ -32,6 +32,7 @@
 #include "bodies/contact/ground_contact.hpp"
 #include "bodies/metabolics/muscle_metabolics.hpp"
 #include "bodies/models/model_description.hpp"
+#include "bodies/models/musculoskeletal_options.hpp"
 #include "bodies/muscle/hill_muscle.hpp"
 #include "bodies/skeleton/skeleton_model.hpp"
 #include "engine/ocp/plant.hpp"
@@ -57,20 +58,6 @@ class MusclePathModel {
                                      double* hess) const;
 };
 using MusclePathPtr = std::shared_ptr<const MusclePathModel>;
-
-struct MusculoskeletalPlantOptions {
-  /// Coordinates (globs) that get a reserve actuator control tau/<coordinate>.
-  std::vector<std::string> reserve_coordinates;
-  double reserve_optimal_force = 1.0;  ///< N m (or N) per unit reserve control
-  double reserve_bound = 1.0;          ///< |reserve control| bound (-)
-  bool implicit_multibody = false;     ///< accelerations as controls + ID residual
-  double acceleration_bound = 1000.0;  ///< |qdd| bound in the implicit form (rad/s^2 or m/s^2)
-  double min_excitation = 0.0;         ///< excitation lower bound (-)
-  std::string metabolic_model = "";    ///< override of the model's setting ("" = model's)
-  /// Muscles (names or globs) modelled with a rigid tendon (no ft/ state); the others keep the
-  /// elastic tendon and its tendon-force state.
-  std::vector<std::string> rigid_tendons;
-};
 
 class MusculoskeletalPlant final : public Plant {
  public:

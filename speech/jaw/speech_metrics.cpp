@@ -157,7 +157,8 @@ ordered_json computeSpeechMetrics(const fs::path& dir) {
   if (pl["reserve_optimal_force"]) po.reserve_optimal_force = pl["reserve_optimal_force"].as<double>();
   if (pl["reserve_bound"]) po.reserve_bound = pl["reserve_bound"].as<double>();
   if (pl["min_excitation"]) po.min_excitation = pl["min_excitation"].as<double>();
-  if (pl["metabolic_model"]) po.metabolic_model = pl["metabolic_model"].as<std::string>();
+  if (pl["metabolic_model"] && !pl["metabolic_model"].as<std::string>().empty())
+    po.metabolic_model = bodies::metabolicModelNamed(pl["metabolic_model"].as<std::string>());
   if (pl["implicit_multibody"]) po.implicit_multibody = pl["implicit_multibody"].as<bool>();
   if (pl["acceleration_bound"]) po.acceleration_bound = pl["acceleration_bound"].as<double>();
   if (pl["rigid_tendons"]) po.rigid_tendons = pl["rigid_tendons"].as<std::vector<std::string>>();

@@ -10,35 +10,6 @@
 
 namespace dynopt::tasks {
 
-void MusculoskeletalPlantConfig::validate(const ConfigChecker& c) const {
-  if (!metabolic_model.empty() && metabolic_model != "bhargava2004" &&
-      metabolic_model != "umberger2003")
-    c.fail("metabolic_model", "unknown model '" + metabolic_model + "'" +
-                                  didYouMean(metabolic_model, {"bhargava2004", "umberger2003"}) +
-                                  "; expected bhargava2004, umberger2003 or \"\" (the model's)");
-  for (size_t k = 0; k < reserve_coordinates.size(); ++k)
-    if (reserve_coordinates[k].empty())
-      c.fail("reserve_coordinates[" + std::to_string(k) + "]", "must not be empty");
-  for (size_t k = 0; k < rigid_tendons.size(); ++k)
-    if (rigid_tendons[k].empty())
-      c.fail("rigid_tendons[" + std::to_string(k) + "]", "must not be empty");
-  if (c.given("acceleration_bound") && !implicit_multibody)
-    c.fail("acceleration_bound", "is only used with implicit_multibody: true");
-}
-
-bodies::MusculoskeletalPlantOptions MusculoskeletalPlantConfig::options() const {
-  bodies::MusculoskeletalPlantOptions o;
-  o.reserve_coordinates = reserve_coordinates;
-  o.reserve_optimal_force = reserve_optimal_force;
-  o.reserve_bound = reserve_bound;
-  o.min_excitation = min_excitation;
-  o.metabolic_model = metabolic_model;
-  o.implicit_multibody = implicit_multibody;
-  o.acceleration_bound = acceleration_bound;
-  o.rigid_tendons = rigid_tendons;
-  return o;
-}
-
 PlantPtr buildMusculoskeletalPlant(const MusculoskeletalPlantConfig& c, const PlantContext& ctx) {
   namespace fs = std::filesystem;
   fs::path file(c.model.path);

@@ -295,6 +295,44 @@ TEST_F(MusculoskeletalTask, BadInputFailsAtTheKey) {
   EXPECT_EQ(e.rfind((d.path / "bad_model.yaml").string() + ":3:5: bodies[0]", 0), 0u) << e;
 }
 
+TEST_F(MusculoskeletalTask, PlantOptionsAreOneDefinition) {
+  // the task keys besides `model` are bodies::MusculoskeletalPlantOptions' own visit, in order
+  const SchemaRows rows = schemaOf<MusculoskeletalPlantConfig>();
+  const SchemaRows opts = schemaOf<bodies::MusculoskeletalPlantOptions>();
+  ASSERT_EQ(rows.size(), opts.size() + 1);
+  EXPECT_EQ(rows[0].key, "model");
+  for (size_t i = 0; i < opts.size(); ++i) {
+    EXPECT_EQ(rows[i + 1].key, opts[i].key);
+    EXPECT_FALSE(opts[i].unit.empty()) << opts[i].key;
+  }
+  EXPECT_EQ(MusculoskeletalPlantConfig{}.options(), bodies::MusculoskeletalPlantOptions{});
+  // metabolic_model is an enum, read and written by name ("" = the model file's setting)
+  REQUIRE_MODEL(kPlanar);
+  TempDir d;
+  for (const std::string name : {"umberger2003", "bhargava2004", "\"\""}) {
+    const LoadedTask t = task(taskText(kPlanar.string(), "  metabolic_model: " + name +
+                                                             "\n  min_excitation: 0.02\n"),
+                              d.path / "task.yaml");
+    const auto& pc = t.config.plant.as<MusculoskeletalPlantConfig>();
+    EXPECT_EQ(pc.metabolic_model, name == "umberger2003"   ? bodies::MetabolicModel::Umberger2003
+                                  : name == "bhargava2004" ? bodies::MetabolicModel::Bhargava2004
+                                                           : bodies::MetabolicModel::ModelFile);
+    EXPECT_EQ(pc.options().min_excitation, 0.02);
+    const ConfigNode written = writeStruct(pc);
+    EXPECT_EQ(written.find("metabolic_model")->scalar(), name == "\"\"" ? "" : name);
+    MusculoskeletalPlantConfig back;
+    ReadContext ctx;
+    readStruct(written, back, "plant", ctx);
+    EXPECT_EQ(back, pc);
+    Study s(t, reg, [](const std::string&) {});
+    // the planar model file's own setting is bhargava2004
+    EXPECT_NE(s.describe().find(name == "umberger2003" ? "metabolics umberger2003"
+                                                       : "metabolics bhargava2004"),
+              std::string::npos)
+        << s.describe();
+  }
+}
+
 TEST_F(MusculoskeletalTask, RigidTendonsOption) {
   REQUIRE_MODEL(kPlanar);
   TempDir d;

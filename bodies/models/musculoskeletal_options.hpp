@@ -1,0 +1,100 @@
+#pragma once
+/// \file musculoskeletal_options.hpp
+/// `MusculoskeletalPlantOptions`: the options of a `MusculoskeletalPlant`, written once. Their
+/// `visit` (units, meaning, checks) is what the task file's `plant: {type: musculoskeletal}`
+/// map reads and writes (tasks::MusculoskeletalPlantConfig adds only the model file), so a new
+/// plant option is one member and one `v(...)` line here.
+#include <string>
+#include <vector>
+
+#include "engine/config/config_io.hpp"
+
+namespace dynopt::bodies {
+
+/// Muscle energy model of the metabolic outputs.
+enum class MetabolicModel {
+  ModelFile,     ///< the model file's `metabolics.model`
+  Bhargava2004,  ///< Bhargava et al. 2004 (bhargava2004_metabolics.hpp)
+  Umberger2003,  ///< Umberger et al. 2003 (umberger2003_metabolics.hpp)
+};
+
+}  // namespace dynopt::bodies
+
+namespace dynopt {
+
+template <>
+struct EnumNames<bodies::MetabolicModel> {
+  static constexpr std::array<std::pair<bodies::MetabolicModel, std::string_view>, 3> names{
+      {{bodies::MetabolicModel::ModelFile, ""},
+       {bodies::MetabolicModel::Bhargava2004, "bhargava2004"},
+       {bodies::MetabolicModel::Umberger2003, "umberger2003"}}};
+};
+
+/// `metabolic_model` reads as a named enum, with its own message (at the key, as a string field
+/// that `validate` checked): "unknown model 'x' (did you mean ...); expected bhargava2004,
+/// umberger2003 or "" (the model's)".
+template <>
+struct ConfigTraits<bodies::MetabolicModel> {
+  static void read(const ConfigNode& n, bodies::MetabolicModel& v, const std::string& path,
+                   ReadContext& ctx);
+  static ConfigNode write(const bodies::MetabolicModel& v) {
+    return stringNode(std::string(enumName(v)));
+  }
+  static std::string typeName() { return "bhargava2004|umberger2003|\"\""; }
+};
+
+}  // namespace dynopt
+
+namespace dynopt::bodies {
+
+/// The energy model named "bhargava2004" or "umberger2003" (a model file's `metabolics.model`).
+/// \throws InputError "metabolic model 'NAME': expected bhargava2004 or umberger2003"
+MetabolicModel metabolicModelNamed(const std::string& name);
+
+struct MusculoskeletalPlantOptions {
+  /// Coordinates (globs) that get a reserve actuator control tau/<coordinate>.
+  std::vector<std::string> reserve_coordinates;
+  double reserve_optimal_force = 1.0;  ///< N m (or N) per unit reserve control
+  double reserve_bound = 1.0;          ///< |reserve control| bound (-)
+  double min_excitation = 0.0;         ///< excitation and activation lower bound (-)
+  /// Override of the model file's energy model (ModelFile = the model's).
+  MetabolicModel metabolic_model = MetabolicModel::ModelFile;
+  bool implicit_multibody = false;     ///< accelerations as controls + ID residual
+  double acceleration_bound = 1000.0;  ///< |qdd| bound in the implicit form (rad/s^2 or m/s^2)
+  /// Muscles (names or globs) modelled with a rigid tendon (no ft/ state); the others keep the
+  /// elastic tendon and its tendon-force state.
+  std::vector<std::string> rigid_tendons;
+
+  template <class V>
+  void visit(V& v) {
+    v("reserve_coordinates", reserve_coordinates, "-",
+      "coordinate names or globs that get a reserve actuator control tau/<coordinate>");
+    v("reserve_optimal_force", reserve_optimal_force, "N m or N",
+      "generalised force of a reserve at control value 1 (N m on rotations, N on translations)",
+      {.min = 0.0, .min_exclusive = true});
+    v("reserve_bound", reserve_bound, "-", "bound of the reserve controls: |tau/*| <= bound",
+      {.min = 0.0, .min_exclusive = true});
+    v("min_excitation", min_excitation, "-",
+      "lower bound of the excitations e/* and activations a/* (upper bound 1)",
+      {.min = 0.0, .max = 1.0, .max_exclusive = true});
+    v("metabolic_model", metabolic_model, "-",
+      "muscle energy model of the metabolic outputs: bhargava2004, umberger2003, or empty for "
+      "the model file's setting");
+    v("implicit_multibody", implicit_multibody, "-",
+      "accelerations as controls qdd/<coordinate> with the inverse-dynamics residual as a path "
+      "constraint (Falisse et al. 2019) instead of forward dynamics");
+    v("acceleration_bound", acceleration_bound, "rad/s^2 or m/s^2",
+      "bound of the acceleration controls: |qdd/*| <= bound (implicit_multibody only)",
+      {.min = 0.0, .min_exclusive = true});
+    v("rigid_tendons", rigid_tendons, "-",
+      "muscle names or globs modelled with a rigid tendon (tendon at its slack length, fibre "
+      "velocity from the musculotendon velocity, no ft/<muscle> state; for tendons short next to "
+      "the fibres); the other muscles keep the elastic tendon");
+  }
+  /// Cross-field checks: no empty globs; acceleration_bound (other than its default) only with
+  /// implicit_multibody.
+  void validate(const ConfigChecker& c) const;
+  bool operator==(const MusculoskeletalPlantOptions&) const = default;
+};
+
+}  // namespace dynopt::bodies
