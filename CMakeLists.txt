@@ -65,7 +65,10 @@ set(DYNOPT_O3_SOURCES
   bodies/paths/path_surrogate.cpp
   bodies/muscle/muscle_kernels.cpp
   bodies/contact/contact_kernels.cpp
-  bodies/models/musculoskeletal_plant.cpp)
+  bodies/models/musculoskeletal_plant.cpp
+  bodies/models/musculoskeletal_dynamics.cpp
+  bodies/models/musculoskeletal_implicit.cpp
+  bodies/models/musculoskeletal_outputs.cpp)
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   foreach(_f ${DYNOPT_O3_SOURCES})
     set_source_files_properties(${PROJECT_SOURCE_DIR}/${_f} PROPERTIES COMPILE_OPTIONS "-O3")
