@@ -32,6 +32,10 @@ enum Part : unsigned {
   kMetabolics = 1u << 4,  ///< their metabolic rates too (with kMuscles)
 };
 
+/// Smoothing speed of com/apex_height (m/s): max(v, 0) ~ smoothMax(v, 0, eps), which exceeds
+/// max(v, 0) by at most eps/2 (at v = 0), i.e. the apex by at most eps^2 / (8 g) = 1.3e-6 m.
+constexpr double kApexSpeedSmoothing = 0.01;
+
 struct OutputKind;
 
 /// One output resolved against the model: its kind and the values of its placeholders.
@@ -141,6 +145,25 @@ void groundForce(const KinematicPoint<T>& p, const OutputRow& r, T& y) {
     if (r.index < 0 || p.c.contact_group[c] == r.index) sum += p.force[c][r.axis];
   y = sum;
 }
+/// com/apex_height: \f$h = \hat u \cdot c + \max_\epsilon(\hat u \cdot \dot c, 0)^2 / (2|g|)\f$
+/// with \f$\hat u = -g/|g|\f$ (up), the height the mass centre would reach in free flight.
+template <class T>
+void apexHeight(const KinematicPoint<T>& p, const OutputRow&, T& y) {
+  const Eigen::Vector3d& g = p.c.skel.gravity();
+  const double gn = g.norm();
+  const Eigen::Vector3d up = -g / gn;
+  const T h = up[0] * p.com[0] + up[1] * p.com[1] + up[2] * p.com[2];
+  const T vu = up[0] * p.com_velocity[0] + up[1] * p.com_velocity[1] + up[2] * p.com_velocity[2];
+  const T s = smoothMax(vu, T(0.0), kApexSpeedSmoothing);
+  y = h + s * s / (2.0 * gn);
+}
+/// separation/A/B: z of body A's origin minus z of body B's origin (m, ground frame).
+template <class T>
+void bodySeparation(const KinematicPoint<T>& p, const OutputRow& r, T& y) {
+  const Vector3<T> o = Vector3<T>::Zero();
+  y = pointPosition(p.sk, r.body[0], InPoint<T>(o))[2] -
+      pointPosition(p.sk, r.body[1], InPoint<T>(o))[2];
+}
 template <class T>
 void metabolicTerm(const MusclePoint<T>& p, const OutputRow& r, T& y) {
   const MetabolicRates<T>& q = *p.rates;
@@ -163,6 +186,12 @@ const OutputKind kOutputKinds[] = {
      .parts = kKinematics | kCom,
      .columns = stateColumns,
      .kinematic = [](const auto& p, const OutputRow& r, auto& y) { y = p.com_velocity[r.axis]; }},
+    {.pattern = "com/apex_height",
+     .unit = "m",
+     .parts = kKinematics | kCom,
+     .columns = stateColumns,
+     .offered = [](const Core& c, const OutputRow&) { return c.skel.gravity().norm() > 0.0; },
+     .kinematic = [](const auto& p, const OutputRow& r, auto& y) { apexHeight(p, r, y); }},
     {.pattern = "grf/{group}/{axis}",
      .unit = "N",
      .parts = kKinematics | kContacts,
@@ -178,6 +207,12 @@ const OutputKind kOutputKinds[] = {
      .parts = kKinematics,
      .columns = stateColumns,
      .kinematic = [](const auto& p, const OutputRow& r, auto& y) { markerVelocity(p, r, y); }},
+    {.pattern = "separation/{body}/{body}",
+     .unit = "m",
+     .parts = kKinematics,
+     .columns = positionColumns,
+     .offered = [](const Core&, const OutputRow& r) { return r.body[0] < r.body[1]; },
+     .kinematic = [](const auto& p, const OutputRow& r, auto& y) { bodySeparation(p, r, y); }},
     {.pattern = "metabolic_rate",
      .unit = "W",
      .parts = kMuscles | kMetabolics,
@@ -259,6 +294,7 @@ void expand(const Core& c, const OutputKind& kind, F&& f) {
     else if (ph == "term") each(kTerms, [](OutputRow& r, int i) { r.index = i; });
     else if (ph == "marker") each(c.marker_names, [](OutputRow& r, int i) { r.index = i; });
     else if (ph == "muscle") each(c.muscle_names, [](OutputRow& r, int i) { r.index = i; });
+    else if (ph == "body") each(c.body_names, [&](OutputRow& r, int i) { r.body[nbody] = i; });
     else if (ph == "group") {
       std::vector<std::string> g = c.groups;
       g.push_back("total");

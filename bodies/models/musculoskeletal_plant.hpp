@@ -22,6 +22,15 @@
 /// path's gradient and Hessian (\f$v^{MT} = \nabla l \cdot \dot q_s\f$). No exact Hessian: use the
 /// limited-memory Hessian with this plant (as Moco and PredSim do for gait).
 ///
+/// Outputs (musculoskeletal_outputs.cpp, one table entry each): com/{x,y,z} (m),
+/// com_velocity/{x,y,z} (m/s), com/apex_height (m: \f$\hat u \cdot c +
+/// \max_\epsilon(\hat u \cdot \dot c, 0)^2 / 2|g|\f$, \f$\hat u = -g/|g|\f$, the height the
+/// mass centre reaches in free flight; \f$\epsilon\f$ = 0.01 m/s), grf/{group,total}/{x,y,z} (N),
+/// marker/<marker>/{x,y,z} (m), marker_velocity/<marker>/{x,y,z} (m/s),
+/// separation/<bodyA>/<bodyB> (m: z of A's origin minus z of B's, ground frame; each pair once,
+/// A before B in model order), metabolic_rate, metabolic_rate_with_basal, metabolic/<term>,
+/// metabolic_rate/<muscle> (W), muscle_force/<muscle> (N).
+///
 /// Implicit multibody option (Falisse et al. 2019): accelerations become controls
 /// qdd/<coordinate>, \f$\dot v = \ddot q\f$, and the inverse-dynamics residual
 /// \f$ID(q, v, \ddot q) - \tau = 0\f$ is a plant path constraint (see `pathConstraints()`).

@@ -46,8 +46,8 @@ void registerMusculoskeletal(RegistrySet& reg) {
   plantRegistry(reg).add<MusculoskeletalPlantConfig>(
       "musculoskeletal",
       "skeleton + Hill muscles (elastic tendons) + ground contacts from a model YAML file: states "
-      "q/ v/ a/ ft/, controls e/ and tau/ reserves; outputs com, grf, markers, muscle forces, "
-      "metabolic rates",
+      "q/ v/ a/ ft/, controls e/ and tau/ reserves; outputs com, apex height, grf, markers, body "
+      "separations, muscle forces, metabolic rates",
       buildMusculoskeletalPlant);
 }
 

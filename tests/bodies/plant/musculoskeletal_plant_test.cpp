@@ -1,7 +1,9 @@
 // MusculoskeletalPlant on a small hand-built model: derivatives against finite differences.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <random>
 #include <thread>
 
@@ -309,5 +311,130 @@ TEST(MusculoskeletalPlant, FunctionsAreThreadSafeWithOwnWorkspaces) {
     t1.join();
     t2.join();
     EXPECT_EQ(mismatches.load(), 0) << f->name();
+  }
+}
+
+namespace {
+
+/// The small model with a tilted hip axis (the leg swings out of the x-y plane, so the z
+/// separation of bodies changes), gravity g, and markers at the pelvis and shank origins.
+ModelDescription spatialModel(const Eigen::Vector3d& g = {0.0, -9.80665, 0.0}) {
+  ModelDescription m = smallModel();
+  m.bodies[1].joint =
+      JointSpec::hinge("hip", "hip_flexion", Eigen::Vector3d(0.3, 0.2, 1.0).normalized());
+  m.gravity = g;
+  m.markers.push_back({"pelvis_origin", "pelvis", Eigen::Vector3d::Zero()});
+  m.markers.push_back({"shank_origin", "shank_r", Eigen::Vector3d::Zero()});
+  return m;
+}
+
+std::vector<double> evalOutputs(const MusculoskeletalPlant& p, const std::vector<std::string>& n,
+                                const std::vector<double>& w) {
+  const auto f = p.outputs(n);
+  auto ws = f->createWorkspace();
+  std::vector<double> y(n.size());
+  f->eval(ws.get(), w.data(), y.data());
+  return y;
+}
+
+}  // namespace
+
+TEST(MusculoskeletalPlant, EveryOutputOfTheTableMatchesFiniteDifferences) {
+  // all outputs the model offers, in one function (elastic and rigid tendons), at two states:
+  // a new entry of the outputs table is checked here without a test of its own
+  MusculoskeletalPlantOptions o;
+  o.rigid_tendons = {"bi*"};
+  const MusculoskeletalPlant p(spatialModel(), smallPaths(), o);
+  const auto names = p.outputNames();
+  ASSERT_GT(names.size(), 30u);
+  for (const auto& n : names) EXPECT_FALSE(p.outputUnit(n).empty()) << n;
+  const auto f = p.outputs(names);
+  for (unsigned seed : {21u, 22u}) {
+    const auto w = randomState(p, seed);
+    const auto r = checkPointFunction(*f, w, 1e-6, 1e-6);
+    EXPECT_TRUE(r.ok(1e-6)) << r.max_error << " at " << r.worst << " missing " << r.missing;
+    // one output alone gives the same values as in the long list
+    const auto all = evalOutputs(p, names, w);
+    for (size_t i = 0; i < names.size(); i += 7)
+      EXPECT_EQ(evalOutputs(p, {names[i]}, w)[0], all[i]) << names[i];
+  }
+}
+
+TEST(MusculoskeletalPlant, OutputUnits) {
+  const MusculoskeletalPlant p(smallModel(), smallPaths());
+  EXPECT_EQ(p.outputUnit("com/y"), "m");
+  EXPECT_EQ(p.outputUnit("com_velocity/x"), "m/s");
+  EXPECT_EQ(p.outputUnit("com/apex_height"), "m");
+  EXPECT_EQ(p.outputUnit("grf/right/y"), "N");
+  EXPECT_EQ(p.outputUnit("grf/total/z"), "N");
+  EXPECT_EQ(p.outputUnit("marker/toe/x"), "m");
+  EXPECT_EQ(p.outputUnit("marker_velocity/toe/x"), "m/s");
+  EXPECT_EQ(p.outputUnit("separation/pelvis/shank_r"), "m");
+  EXPECT_EQ(p.outputUnit("muscle_force/hip_flexor"), "N");
+  EXPECT_EQ(p.outputUnit("metabolic_rate"), "W");
+  EXPECT_EQ(p.outputUnit("metabolic_rate_with_basal"), "W");
+  EXPECT_EQ(p.outputUnit("metabolic/mechanical_work"), "W");
+  EXPECT_EQ(p.outputUnit("metabolic_rate/biarticular"), "W");
+  EXPECT_EQ(p.outputUnit("no_such_output"), "");
+}
+
+TEST(MusculoskeletalPlant, ApexHeightIsTheBallisticPeakOfTheMassCentre) {
+  // h = u.c + smax(u.v_c, 0)^2 / (2 |g|), u = -g/|g|, smax(v, 0) = (v + sqrt(v^2 + eps^2)) / 2
+  // with eps = 0.01 m/s; gravity vertical and tilted
+  for (const Eigen::Vector3d& g :
+       {Eigen::Vector3d(0.0, -9.80665, 0.0), Eigen::Vector3d(1.0, -9.0, 2.0)}) {
+    const MusculoskeletalPlant p(spatialModel(g), smallPaths());
+    const std::vector<std::string> n = {"com/apex_height", "com/x",          "com/y",
+                                        "com/z",           "com_velocity/x", "com_velocity/y",
+                                        "com_velocity/z"};
+    const Eigen::Vector3d up = -g / g.norm();
+    for (unsigned seed : {31u, 32u, 33u, 34u}) {
+      auto w = randomState(p, seed);
+      for (double vy : {2.0, 0.0, -1.5}) {
+        w[p.pointLayout().x(3)] = vy;  // pelvis_ty speed: the whole body rises or falls
+        const auto y = evalOutputs(p, n, w);
+        const Eigen::Vector3d c(y[1], y[2], y[3]), v(y[4], y[5], y[6]);
+        const double vu = up.dot(v), s = 0.5 * (vu + std::sqrt(vu * vu + 1e-4));
+        EXPECT_NEAR(y[0], up.dot(c) + s * s / (2.0 * g.norm()), 1e-12);
+        if (vu > 0.5) {
+          EXPECT_NEAR(y[0], up.dot(c) + vu * vu / (2.0 * g.norm()), 1e-5);
+        }
+        if (vu < -0.5) {
+          EXPECT_NEAR(y[0], up.dot(c), 1e-6);
+        }
+        const auto r = checkPointFunction(*p.outputs({"com/apex_height"}), w, 1e-6, 1e-6);
+        EXPECT_TRUE(r.ok(1e-6)) << r.max_error << " at " << r.worst << " missing " << r.missing;
+      }
+    }
+  }
+  // without gravity there is no apex
+  const MusculoskeletalPlant weightless(spatialModel(Eigen::Vector3d::Zero()), smallPaths());
+  const auto names = weightless.outputNames();
+  EXPECT_EQ(std::find(names.begin(), names.end(), "com/apex_height"), names.end());
+  EXPECT_THROW(weightless.outputs({"com/apex_height"}), InputError);
+}
+
+TEST(MusculoskeletalPlant, SeparationIsTheZDistanceOfTwoBodyOrigins) {
+  const MusculoskeletalPlant p(spatialModel(), smallPaths());
+  const auto names = p.outputNames();
+  const auto has = [&](const std::string& n) {
+    return std::find(names.begin(), names.end(), n) != names.end();
+  };
+  // each pair once, in model order (pelvis, thigh, shank_r)
+  EXPECT_TRUE(has("separation/pelvis/thigh"));
+  EXPECT_TRUE(has("separation/pelvis/shank_r"));
+  EXPECT_TRUE(has("separation/thigh/shank_r"));
+  EXPECT_FALSE(has("separation/shank_r/pelvis"));
+  EXPECT_FALSE(has("separation/pelvis/pelvis"));
+  const std::vector<std::string> n = {"separation/pelvis/shank_r", "marker/pelvis_origin/z",
+                                      "marker/shank_origin/z"};
+  for (unsigned seed : {41u, 42u, 43u}) {
+    const auto w = randomState(p, seed);
+    const auto y = evalOutputs(p, n, w);
+    EXPECT_NEAR(y[0], y[1] - y[2], 1e-15);
+    EXPECT_GT(std::abs(y[0]), 1e-3) << "the tilted hip moves the shank out of the x-y plane";
+    const auto r = checkPointFunction(*p.outputs({n[0], "separation/thigh/shank_r"}), w, 1e-6,
+                                      1e-6);
+    EXPECT_TRUE(r.ok(1e-6)) << r.max_error << " at " << r.worst << " missing " << r.missing;
   }
 }

@@ -392,9 +392,21 @@ TEST(MusculoskeletalModels, FullBodyDynamicsJacobianMatchesFiniteDifferences) {
 TEST(MusculoskeletalModels, FullBodyOutputsJacobianMatchesFiniteDifferences) {
   REQUIRE_MODEL(kFull);
   const auto& s = setupOf(kFull, "*", 50.0, 1.0, 0.01);
+  // with the jump's apex height and the walk's foot separations
   const auto f = s.plant->outputs({"metabolic_rate", "grf/total/y", "grf/right/x", "com/y",
-                                   "muscle_force/soleus_r", "metabolic_rate/med_gas_l"});
+                                   "muscle_force/soleus_r", "metabolic_rate/med_gas_l",
+                                   "com/apex_height", "separation/calcn_r/calcn_l",
+                                   "separation/toes_r/toes_l"});
   const auto w = standingPoint(s, 3);
+  std::vector<double> y(f->numOutputs());
+  auto ws = f->createWorkspace();
+  f->eval(ws.get(), w.data(), y.data());
+  EXPECT_GT(y[6], y[3]);  // the apex is at or above the mass centre
+  // standing: the right foot on the +z side, its heel and toes about a hip width from the left
+  EXPECT_GT(y[7], 0.1);
+  EXPECT_LT(y[7], 0.3);
+  EXPECT_GT(y[8], 0.1);
+  EXPECT_LT(y[8], 0.4);
   const DerivativeReport r = checkJacobian4(*f, w);
   std::cout << "[ jacobian ] full-body outputs: " << r.checked << " entries, max relative error "
             << r.max_error << "\n";
