@@ -244,10 +244,9 @@ using Core = MusculoskeletalPlant::Core;
 PointFunctionPtr makeDynamics(std::shared_ptr<const Core> c);
 PointFunctionPtr makeImplicitResidual(std::shared_ptr<const Core> c);
 
-/// The outputs (musculoskeletal_outputs.cpp): all names the model offers, the unit of one,
+/// The outputs (musculoskeletal_outputs.cpp): all names the model offers with their units,
 /// and the point function of a list of them (names checked by the caller).
-std::vector<std::string> outputNames(const Core& c);
-std::string outputUnit(const Core& c, const std::string& name);
+void listOutputs(const Core& c, std::vector<std::string>& names, std::vector<std::string>& units);
 PointFunctionPtr makeOutputs(std::shared_ptr<const Core> c, const std::vector<std::string>& names);
 }  // namespace detail
 

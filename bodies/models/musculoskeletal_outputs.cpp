@@ -256,7 +256,8 @@ const OutputKind kOutputKinds[] = {
     {.pattern = "metabolic_rate/{muscle}",
      .unit = "W",
      .parts = kMuscles | kMetabolics,
-     .columns = [](const Core& c, const OutputRow& r, Columns& s) { addMuscleColumns(c, r.index, s); },
+     .columns = [](const Core& c, const OutputRow& r,
+                   Columns& s) { addMuscleColumns(c, r.index, s); },
      .uses = [](const Core&, const OutputRow& r, int m) { return m == r.index; },
      .muscle = [](const auto& p, const OutputRow&, auto& y) { y += p.rates->total; }},
 };
@@ -297,8 +298,9 @@ void expand(const Core& c, const OutputKind& kind, F&& f) {
     else if (ph == "body") each(c.body_names, [&](OutputRow& r, int i) { r.body[nbody] = i; });
     else if (ph == "group") {
       std::vector<std::string> g = c.groups;
-      g.push_back("total");
-      each(g, [&](OutputRow& r, int i) { r.index = i < static_cast<int>(c.groups.size()) ? i : -1; });
+      g.push_back("total");  // index -1
+      const int ng = static_cast<int>(c.groups.size());
+      each(g, [&](OutputRow& r, int i) { r.index = i < ng ? i : -1; });
     } else {
       throw InternalError("output pattern '" + std::string(pat) + "': unknown placeholder");
     }
@@ -517,18 +519,11 @@ class Outputs final : public PointFunction {
 
 }  // namespace
 
-std::vector<std::string> outputNames(const Core& c) {
-  std::vector<std::string> names;
-  forEachOutput(c, [&](const std::string& n, const OutputRow&) { names.push_back(n); });
-  return names;
-}
-
-std::string outputUnit(const Core& c, const std::string& name) {
-  std::string unit;
+void listOutputs(const Core& c, std::vector<std::string>& names, std::vector<std::string>& units) {
   forEachOutput(c, [&](const std::string& n, const OutputRow& r) {
-    if (n == name) unit = r.kind->unit;
+    names.push_back(n);
+    units.emplace_back(r.kind->unit);
   });
-  return unit;
 }
 
 PointFunctionPtr makeOutputs(std::shared_ptr<const Core> c, const std::vector<std::string>& names) {

@@ -5,7 +5,6 @@
 #include "bodies/models/musculoskeletal_plant.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <map>
 #include <sstream>
 
@@ -159,7 +158,7 @@ MusculoskeletalPlant::MusculoskeletalPlant(const ModelDescription& model,
                               -opt.acceleration_bound, opt.acceleration_bound, 100.0));
   core_ = c;
   dynamics_ = detail::makeDynamics(c);
-  output_names_ = detail::outputNames(*c);
+  detail::listOutputs(*c, output_names_, output_units_);
 }
 
 const SkeletonModel& MusculoskeletalPlant::skeleton() const { return core_->skel; }
@@ -175,7 +174,8 @@ double MusculoskeletalPlant::totalMass() const { return core_->skel.totalMass();
 std::vector<std::string> MusculoskeletalPlant::outputNames() const { return output_names_; }
 
 std::string MusculoskeletalPlant::outputUnit(const std::string& n) const {
-  return detail::outputUnit(*core_, n);
+  const int i = indexOf(output_names_, n);
+  return i < 0 ? std::string() : output_units_[i];
 }
 
 PointFunctionPtr MusculoskeletalPlant::outputs(const std::vector<std::string>& names) const {

@@ -97,7 +97,7 @@ class MusculoskeletalPlant final : public Plant {
  private:
   std::shared_ptr<Core> core_;
   PointFunctionPtr dynamics_;
-  std::vector<std::string> output_names_;
+  std::vector<std::string> output_names_, output_units_;
 };
 
 }  // namespace dynopt::bodies
