@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/error.hpp"
 #include "engine/core/variable_info.hpp"
 #include "engine/ocp/plant.hpp"
 
@@ -56,6 +57,24 @@ struct TimeSpec {
   }
 };
 
+/// Tied controls: \f$u_{to}(t) = s\,u_{from}(t)\f$ over the whole motion, \f$s = \pm 1\f$ (e.g. the
+/// left excitations equal to the right ones). A tied control is not an NLP variable: the
+/// transcriptions eliminate it in their `ControlLayout`; results still list it.
+struct ControlTie {
+  int from = -1;      ///< index of the free control in Problem::controls
+  int to = -1;        ///< index of the tied control
+  double sign = 1.0;  ///< s, +1 or -1
+};
+
+/// A bad `ProblemBuilder::tieControls` call; `field` says which part of the tie is wrong, so a
+/// config reader can point at that key.
+class ControlTieError : public InputError {
+ public:
+  enum class Field { Tie, From, To, Sign };
+  ControlTieError(Field f, const std::string& what) : InputError(what), field(f) {}
+  Field field;
+};
+
 class Problem {
  public:
   PlantPtr plant;
@@ -66,6 +85,9 @@ class Problem {
   std::vector<PathConstraint> path_constraints;
   std::vector<EndpointConstraint> endpoint_constraints;
   std::vector<PointConstraint> point_constraints;
+  /// Tied controls (each control is the `to` of at most one tie and never both a `to` and a
+  /// `from`); empty = every control is free.
+  std::vector<ControlTie> control_ties;
 
   PointLayout pointLayout() const { return plant->pointLayout(); }
   EndpointLayout endpointLayout() const { return plant->endpointLayout(); }
@@ -73,7 +95,15 @@ class Problem {
   int nu() const { return static_cast<int>(controls.size()); }
   int np() const { return static_cast<int>(parameters.size()); }
 
-  /// Validates sizes and bounds; throws InputError with the offending name.
+  /// The tie whose `to` is control c, or nullptr when c is free.
+  const ControlTie* tieOf(int c) const;
+  /// The free control c as one NLP variable: its bounds, initial and final bounds intersected
+  /// with those of every control tied to it mapped through the sign (u_to in [l, u] means
+  /// u_from in [l, u] for s = 1, in [-u, -l] for s = -1); its guess, else a tied control's guess
+  /// times s. Without ties this is `controls[c]`.
+  VariableInfo freeControlInfo(int c) const;
+
+  /// Validates sizes, bounds and ties; throws InputError with the offending name.
   void validate() const;
 };
 
@@ -94,6 +124,14 @@ class ProblemBuilder {
   ProblemBuilder& addPathConstraint(PathConstraint c);
   ProblemBuilder& addEndpointConstraint(EndpointConstraint c);
   ProblemBuilder& addPointConstraint(PointConstraint c);
+  /// Ties every control matching the glob `to` to the control matching `from` with the same
+  /// star value: each pattern is a control name or holds one `*`, and the control "e/a_l"
+  /// matching "e/*_l" (star value "a") is tied to the "e/a_r" matching "e/*_r":
+  /// u_to = sign * u_from. The matches must pair one to one; a control may not be tied twice,
+  /// to itself, or be both tied and a source (no chains); the paired bounds (through the sign)
+  /// must intersect, so call this after setBounds. Returns the number of pairs; throws
+  /// ControlTieError.
+  int tieControls(const std::string& from, const std::string& to, double sign = 1.0);
   /// Validates and returns the problem.
   Problem build() const;
   const Problem& current() const { return p_; }
