@@ -56,10 +56,11 @@ std::vector<JacEntry> classify(const SparsityPattern& sp, int nx, int nu) {
   return out;
 }
 
-/// Dense blocks of a point function's Jacobian: outputs x {t, x, u, p}.
+/// Dense blocks of a point function's Jacobian: outputs x {t, x, u, p}; jv = ju du/dv, the
+/// block of the free controls when the control has sources.
 struct DenseJacobian {
   Eigen::VectorXd value, jt;
-  Eigen::MatrixXd jx, ju, jp;
+  Eigen::MatrixXd jx, ju, jp, jv;
   void resize(int m, int nx, int nu, int np) {
     value.setZero(m);
     jt.setZero(m);
@@ -130,6 +131,8 @@ struct CvodesIntegrator::Impl {
   int seg = 0;         // current node sub-interval
   int first_node = 0;  // first node in theta
   int num_nodes = 0;   // nodes in theta
+  int nv = 0;          // control values per node in theta
+  bool mapped = false;  // ctrl->sources in use
   int ns = 0;
   bool has_T = false;
   std::exception_ptr pending;
@@ -187,8 +190,16 @@ struct CvodesIntegrator::Impl {
     const double a = (tau - nt[seg]) / (nt[seg + 1] - nt[seg]);
     w[0] = req->t0 + tau * req->duration;
     for (int i = 0; i < nx; ++i) w[1 + i] = x[i];
-    for (int j = 0; j < nu; ++j)
-      w[1 + nx + j] = (1.0 - a) * ctrl->values(seg, j) + a * ctrl->values(seg + 1, j);
+    if (!mapped) {
+      for (int j = 0; j < nu; ++j)
+        w[1 + nx + j] = (1.0 - a) * ctrl->values(seg, j) + a * ctrl->values(seg + 1, j);
+    } else {
+      for (int j = 0; j < nu; ++j) {
+        const auto& src = ctrl->sources[j];
+        w[1 + nx + j] = src.coef * ((1.0 - a) * ctrl->values(seg, src.column) +
+                                    a * ctrl->values(seg + 1, src.column));
+      }
+    }
     for (int l = 0; l < np; ++l) w[1 + nx + nu + l] = req->p[l];
     return a;
   }
@@ -216,6 +227,15 @@ struct CvodesIntegrator::Impl {
       }
     }
   }
+  /// d.jv = d.ju du/dv (free-control columns), when the control has sources.
+  void mapControls(DenseJacobian& d) const {
+    if (!mapped) return;
+    d.jv.setZero(d.ju.rows(), nv);
+    for (int j = 0; j < nu; ++j) {
+      const auto& src = ctrl->sources[j];
+      d.jv.col(src.column) += src.coef * d.ju.col(j);
+    }
+  }
   static bool allFinite(const DenseJacobian& d) {
     return d.value.allFinite() && d.jt.allFinite() && d.jx.allFinite() && d.ju.allFinite() &&
            d.jp.allFinite();
@@ -229,6 +249,7 @@ struct CvodesIntegrator::Impl {
     f->evalJacobian(f_ws.get(), w.data(), fj.value.data(), jac_buf.data());
     fj.setZero();
     scatter(f_entries, jac_buf.data(), fj, 0);
+    mapControls(fj);
     fj_ok = allFinite(fj);
     fj_tau = tau;
     fj_y = xv;
@@ -244,6 +265,7 @@ struct CvodesIntegrator::Impl {
       L[c]->evalJacobian(L_ws[c].get(), w.data(), lj.value.data() + L_offset[c], jac_buf.data());
       scatter(L_entries[c], jac_buf.data(), lj, L_offset[c]);
     }
+    mapControls(lj);
     lj_ok = allFinite(lj);
     lj_tau = tau;
     lj_y = xv;
@@ -266,8 +288,9 @@ struct CvodesIntegrator::Impl {
     const double Tm = T();
     const auto& nt = ctrl->tau;
     const double a = (tau - nt[seg]) / (nt[seg + 1] - nt[seg]);
-    const int node0 = nx + (seg - first_node) * nu;  // theta index of node seg
-    const int node_end = nx + num_nodes * nu, par_end = node_end + np;
+    const int node0 = nx + (seg - first_node) * nv;  // theta index of node seg
+    const int node_end = nx + num_nodes * nv, par_end = node_end + np;
+    const Eigen::MatrixXd& jc = mapped ? d.jv : d.ju;  // d g / d(node values)
     for (int j = 0; j < ns; ++j) {
       Eigen::Map<const Eigen::VectorXd> s(N_VGetArrayPointer(yS[j]), nx);
       Eigen::Map<Eigen::VectorXd> o(N_VGetArrayPointer(out[j]), rows);
@@ -276,10 +299,10 @@ struct CvodesIntegrator::Impl {
       if (j < nx) continue;                  // initial-state column
       if (j < node_end) {                    // control-node column: du/dU = hat weight
         const int jj = j - node0;
-        if (jj >= 0 && jj < nu) {
-          o.noalias() += (Tm * (1.0 - a)) * d.ju.col(jj);
-        } else if (jj >= nu && jj < 2 * nu) {
-          o.noalias() += (Tm * a) * d.ju.col(jj - nu);
+        if (jj >= 0 && jj < nv) {
+          o.noalias() += (Tm * (1.0 - a)) * jc.col(jj);
+        } else if (jj >= nv && jj < 2 * nv) {
+          o.noalias() += (Tm * a) * jc.col(jj - nv);
         }
       } else if (j < par_end) {              // parameter column
         o.noalias() += Tm * d.jp.col(j - node_end);
@@ -449,8 +472,14 @@ IntegrationResult CvodesIntegrator::integrate(const IntegrationRequest& rq,
   if (rq.x_a.size() != nx || rq.p.size() != np)
     throw InputError("CvodesIntegrator: x_a or p has the wrong size");
   const int M = static_cast<int>(u.tau.size());
-  if (M < 2 || u.values.rows() != M || u.values.cols() != nu)
+  const bool mapped = !u.sources.empty();
+  const int nv = static_cast<int>(u.values.cols());
+  if (M < 2 || u.values.rows() != M || (!mapped && nv != nu) ||
+      (mapped && static_cast<int>(u.sources.size()) != nu))
     throw InputError("CvodesIntegrator: control nodes have the wrong size");
+  for (const auto& src : u.sources)
+    if (src.column < 0 || src.column >= nv || !std::isfinite(src.coef))
+      throw InputError("CvodesIntegrator: control source out of range");
   if (!(rq.tau_b > rq.tau_a) || !(rq.duration > 0.0))
     throw InputError("CvodesIntegrator: need tau_b > tau_a and a positive duration");
   for (size_t o = 0; o < rq.output_tau.size(); ++o)
@@ -474,6 +503,7 @@ IntegrationResult CvodesIntegrator::integrate(const IntegrationRequest& rq,
   IntegrationResult res;
   res.nx = nx;
   res.nu = nu;
+  res.nv = nv;
   res.np = np;
   res.first_node = first;
   res.num_nodes = count;
@@ -484,6 +514,8 @@ IntegrationResult CvodesIntegrator::integrate(const IntegrationRequest& rq,
   im.ctrl = &u;
   im.first_node = first;
   im.num_nodes = count;
+  im.nv = nv;
+  im.mapped = mapped;
   im.ns = ns;
   im.has_T = res.has_duration;
   im.pending = nullptr;

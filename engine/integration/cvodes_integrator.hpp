@@ -21,7 +21,8 @@
 ///
 /// **Sensitivities.** The parameter vector is
 /// \f$\theta = (x_a,\ U_{m_0}, \dots, U_{m_1},\ p,\ [T])\f$: the initial state, the values of
-/// the control nodes whose hat functions overlap \f$(\tau_a, \tau_b)\f$ (node-major, nu per node),
+/// the control nodes whose hat functions overlap \f$(\tau_a, \tau_b)\f$ (node-major, nu per node,
+/// or the free controls' values with `PiecewiseLinearControl::sources`),
 /// the static parameters and, when requested, the duration T (for a free final time, since
 /// \f$dT/dt_f = 1\f$). \f$S = \partial x / \partial\theta\f$ solves
 /// \f[ S_j' = T f_x S_j + T f_u \frac{\partial u}{\partial\theta_j}
@@ -92,9 +93,19 @@ struct CvodesOptions {
 };
 
 /// Piecewise-linear control through the nodes (tau[m], values.row(m)) on normalised time.
+///
+/// With `sources` the node values are those of n_v free controls v, and the plant's control c
+/// is \f$u_c(\tau) = \kappa_c\, v_{j_c}(\tau)\f$, \f$(j_c, \kappa_c)\f$ = sources[c] (tied
+/// controls: `ControlLayout`); the sensitivity parameters are then the free node values,
+/// \f$\partial u_c / \partial V_{m,j} = [j = j_c]\,\kappa_c\,\text{hat}_m(\tau)\f$.
 struct PiecewiseLinearControl {
-  std::vector<double> tau;  ///< node times, strictly increasing, at least two
-  Eigen::MatrixXd values;   ///< nodes x nu, physical units
+  struct Source {
+    int column = 0;     ///< column of `values` (free control j_c)
+    double coef = 1.0;  ///< kappa_c
+  };
+  std::vector<double> tau;      ///< node times, strictly increasing, at least two
+  Eigen::MatrixXd values;       ///< nodes x nu (nodes x n_v with sources), physical units
+  std::vector<Source> sources;  ///< empty (values are the plant's controls) or one per control
 };
 
 struct IntegrationRequest {
@@ -113,6 +124,7 @@ struct IntegrationRequest {
 /// Result of one interval integration; see the file comment for the layout of theta.
 struct IntegrationResult {
   int nx = 0, nu = 0, np = 0;
+  int nv = 0;          ///< control values per node in theta (nu, or n_v with control sources)
   int first_node = 0;  ///< first control node in theta
   int num_nodes = 0;   ///< number of control nodes in theta
   bool has_duration = false;
@@ -126,11 +138,11 @@ struct IntegrationResult {
   long rhs_evals = 0;  ///< right-hand-side evaluations (including sensitivity-related ones)
   int segments = 0;    ///< node sub-intervals integrated (= re-initialisations)
 
-  int numTheta() const { return nx + num_nodes * nu + np + (has_duration ? 1 : 0); }
+  int numTheta() const { return nx + num_nodes * nv + np + (has_duration ? 1 : 0); }
   int thetaState(int i) const { return i; }
-  int thetaNode(int m, int j) const { return nx + (m - first_node) * nu + j; }
-  int thetaParameter(int l) const { return nx + num_nodes * nu + l; }
-  int thetaDuration() const { return nx + num_nodes * nu + np; }
+  int thetaNode(int m, int j) const { return nx + (m - first_node) * nv + j; }
+  int thetaParameter(int l) const { return nx + num_nodes * nv + l; }
+  int thetaDuration() const { return nx + num_nodes * nv + np; }
 };
 
 /// Cumulative counters of an integrator (for benchmarks and `dynopt` reports).
