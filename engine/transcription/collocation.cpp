@@ -1,14 +1,12 @@
 #include "engine/transcription/collocation.hpp"
 
-#include "engine/core/names.hpp"
-#include "engine/transcription/scaling.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-namespace dynopt {
+#include "engine/transcription/scaling.hpp"
 
+namespace dynopt {
 
 DirectCollocation::DirectCollocation(const Problem& problem, const CollocationOptions& opt)
     : problem_(problem), opt_(opt), nlp_(std::make_unique<AffineNlp>()) {
@@ -28,53 +26,44 @@ DirectCollocation::DirectCollocation(const Problem& problem, const CollocationOp
   for (int k = 0; k <= N; ++k) mesh_point_.push_back(k * mid_stride_);
 
   // ---- variables --------------------------------------------------------------------------
+  VariableLayout& L = vars_;
   if (problem_.time.isFree()) {
     double s, o;
     scaleFromBounds(problem_.time.final, 1.0, s, o);
-    tf_var_ = nlp.addVariable("time/final", problem_.time.final.lower,
-                              problem_.time.final.upper, problem_.time.guess(), s, o);
+    L.tf = nlp.addVariable("time/final", problem_.time.final.lower, problem_.time.final.upper,
+                           problem_.time.guess(), s, o);
   }
   // Variables are interleaved point by point (x_i, u_i), which keeps the KKT matrix banded in
   // its natural order; MUMPS's orderings then find less fill (measured faster than grouping all
   // states first).
-  // One scaled NLP variable for v at normalised time tau; `first` / `last` add the initial /
-  // final bounds.
-  auto addVar = [&](const VariableInfo& v, const std::string& name, double tau, bool first,
-                    bool last) {
-    Bounds b = v.bounds;
-    if (first) b = b.intersect(v.initial);
-    if (last) b = b.intersect(v.final);
-    double sc, of;
-    scaleFromBounds(v.bounds, v.scale, sc, of);
-    return nlp.addVariable(name, b.lower, b.upper, midpointGuess(v, tau), sc, of);
+  auto add = [&](const VariableSpec& v) {
+    return nlp.addVariable(v.name, v.bounds.lower, v.bounds.upper, v.guess, v.scale, v.offset);
   };
-  xv_.assign(npts, std::vector<int>(nx));
-  if (opt_.controls == ControlMode::MeshPoints) uv_.assign(npts, std::vector<int>(nu));
+  const bool mesh_controls = opt_.controls == ControlMode::MeshPoints;
+  L.controls = mesh_controls ? ControlLayout(problem_, ControlLayout::Kind::Points, npts)
+                             : ControlLayout(problem_, ControlLayout::Kind::Nodes,
+                                             opt_.control_nodes);
+  L.state_tau = tau_;
+  L.states.assign(npts, std::vector<int>(nx));
   for (int i = 0; i < npts; ++i) {
-    const std::string at = "@" + std::to_string(i);
-    for (int s = 0; s < nx; ++s)
-      xv_[i][s] = addVar(problem_.states[s], problem_.states[s].name + at, tau_[i], i == 0,
-                         i == npts - 1);
-    if (opt_.controls != ControlMode::MeshPoints) continue;
-    for (int j = 0; j < nu; ++j)
-      uv_[i][j] = addVar(problem_.controls[j], problem_.controls[j].name + at, tau_[i], i == 0,
-                         i == npts - 1);
+    for (int s = 0; s < nx; ++s) {
+      const VariableInfo& v = problem_.states[s];
+      VariableSpec x{v.name + "@" + std::to_string(i), v.bounds, midpointGuess(v, tau_[i])};
+      if (i == 0) x.bounds = x.bounds.intersect(v.initial);
+      if (i == npts - 1) x.bounds = x.bounds.intersect(v.final);
+      scaleFromBounds(v.bounds, v.scale, x.scale, x.offset);
+      L.states[i][s] = add(x);
+    }
+    if (mesh_controls) L.controls.addSlot(i, add);
   }
-  if (opt_.controls == ControlMode::Nodes) {
-    const int M = opt_.control_nodes;
-    nodes_.assign(M, std::vector<int>(nu));
-    for (int m = 0; m < M; ++m)
-      for (int j = 0; j < nu; ++j)
-        nodes_[m][j] = addVar(problem_.controls[j],
-                              problem_.controls[j].name + "#node" + std::to_string(m),
-                              static_cast<double>(m) / (M - 1), m == 0, m == M - 1);
-  }
+  if (!mesh_controls)
+    for (int m = 0; m < opt_.control_nodes; ++m) L.controls.addSlot(m, add);
   for (int l = 0; l < np; ++l) {
     const auto& v = problem_.parameters[l];
     double sc, of;
     scaleFromBounds(v.bounds, v.scale, sc, of);
-    pv_.push_back(nlp.addVariable(v.name, v.bounds.lower, v.bounds.upper,
-                                  midpointGuess(v, 0.0), sc, of));
+    L.parameters.push_back(nlp.addVariable(v.name, v.bounds.lower, v.bounds.upper,
+                                           midpointGuess(v, 0.0), sc, of));
   }
 
   // ---- dynamics at every point ------------------------------------------------------------
@@ -95,32 +84,33 @@ DirectCollocation::DirectCollocation(const Problem& problem, const CollocationOp
       const std::string nm = problem_.states[s].name;
       if (!hs) {
         const int a = nlp.addAggregate(rs);
-        nlp.addLinear(a, nlp.var(xv_[k + 1][s]) + (-1.0) * nlp.var(xv_[k][s]));
+        nlp.addLinear(a, nlp.var(L.states[k + 1][s]) + (-1.0) * nlp.var(L.states[k][s]));
         nlp.addTerm(a, fe[k], s, -0.5 * h);
         nlp.addTerm(a, fe[k + 1], s, -0.5 * h);
         nlp.addConstraintRow(a, "defect/" + nm + "@" + std::to_string(k), 0.0, 0.0);
       } else {
         const int i0 = 2 * k, im = 2 * k + 1, i1 = 2 * k + 2;
         const int a = nlp.addAggregate(rs);  // Hermite interpolation
-        nlp.addLinear(a, nlp.var(xv_[im][s]) + (-0.5) * nlp.var(xv_[i0][s]) +
-                             (-0.5) * nlp.var(xv_[i1][s]));
+        nlp.addLinear(a, nlp.var(L.states[im][s]) + (-0.5) * nlp.var(L.states[i0][s]) +
+                             (-0.5) * nlp.var(L.states[i1][s]));
         nlp.addTerm(a, fe[i0], s, (-1.0 / 8.0) * h);
         nlp.addTerm(a, fe[i1], s, (1.0 / 8.0) * h);
         nlp.addConstraintRow(a, "interpolation/" + nm + "@" + std::to_string(k), 0.0, 0.0);
         const int b = nlp.addAggregate(rs);  // Simpson defect
-        nlp.addLinear(b, nlp.var(xv_[i1][s]) + (-1.0) * nlp.var(xv_[i0][s]));
+        nlp.addLinear(b, nlp.var(L.states[i1][s]) + (-1.0) * nlp.var(L.states[i0][s]));
         nlp.addTerm(b, fe[i0], s, (-1.0 / 6.0) * h);
         nlp.addTerm(b, fe[im], s, (-4.0 / 6.0) * h);
         nlp.addTerm(b, fe[i1], s, (-1.0 / 6.0) * h);
         nlp.addConstraintRow(b, "defect/" + nm + "@" + std::to_string(k), 0.0, 0.0);
       }
     }
-    if (hs && opt_.interpolate_control_midpoints && opt_.controls == ControlMode::MeshPoints)
-      for (int j = 0; j < nu; ++j) {
+    if (hs && opt_.interpolate_control_midpoints && mesh_controls)
+      for (int j = 0; j < L.controls.numFree(); ++j) {
+        const ControlLayout& cl = L.controls;
         const int a = nlp.addAggregate(1.0);
-        nlp.addLinear(a, nlp.var(uv_[2 * k + 1][j]) + (-0.5) * nlp.var(uv_[2 * k][j]) +
-                             (-0.5) * nlp.var(uv_[2 * k + 2][j]));
-        nlp.addConstraintRow(a, "control_midpoint/" + problem_.controls[j].name, 0.0, 0.0);
+        nlp.addLinear(a, nlp.var(cl.var(2 * k + 1, j)) + (-0.5) * nlp.var(cl.var(2 * k, j)) +
+                             (-0.5) * nlp.var(cl.var(2 * k + 2, j)));
+        nlp.addConstraintRow(a, "control_midpoint/" + cl.freeInfo(j).name, 0.0, 0.0);
       }
   }
 
@@ -160,14 +150,14 @@ DirectCollocation::DirectCollocation(const Problem& problem, const CollocationOp
   ein[el.t0()] = Affine::constant(problem_.time.initial);
   ein[el.tf()] = timeAt(1.0);
   for (int s = 0; s < nx; ++s) {
-    ein[el.x0(s)] = nlp.var(xv_.front()[s]);
-    ein[el.xf(s)] = nlp.var(xv_.back()[s]);
+    ein[el.x0(s)] = nlp.var(L.states.front()[s]);
+    ein[el.xf(s)] = nlp.var(L.states.back()[s]);
   }
   for (int j = 0; j < nu; ++j) {
     ein[el.u0(j)] = controlExpr(0, j);
     ein[el.uf(j)] = controlExpr(npts - 1, j);
   }
-  for (int l = 0; l < np; ++l) ein[el.p(l)] = nlp.var(pv_[l]);
+  for (int l = 0; l < np; ++l) ein[el.p(l)] = nlp.var(L.parameters[l]);
 
   for (const auto& ec : problem_.endpoint_constraints) {
     const int e = nlp.addEval(ec.fn, ein);
@@ -212,14 +202,14 @@ DirectCollocation::DirectCollocation(const Problem& problem, const CollocationOp
 }
 
 double DirectCollocation::tf(const double* z) const {
-  return tf_var_ >= 0 ? nlp_->physical(z, tf_var_) : problem_.time.final.lower;
+  return vars_.tf >= 0 ? nlp_->physical(z, vars_.tf) : problem_.time.final.lower;
 }
 double DirectCollocation::finalTime(const double* z) const { return tf(z); }
 
 Affine DirectCollocation::timeAt(double tau) const {
   const double t0 = problem_.time.initial;
-  if (tf_var_ < 0) return Affine::constant(t0 + tau * (problem_.time.final.lower - t0));
-  return Affine::constant((1.0 - tau) * t0) + tau * nlp_->var(tf_var_);
+  if (vars_.tf < 0) return Affine::constant(t0 + tau * (problem_.time.final.lower - t0));
+  return Affine::constant((1.0 - tau) * t0) + tau * nlp_->var(vars_.tf);
 }
 
 Affine DirectCollocation::stepH() const {
@@ -228,23 +218,19 @@ Affine DirectCollocation::stepH() const {
 }
 
 Affine DirectCollocation::controlExpr(int point, int j) const {
-  if (opt_.controls == ControlMode::MeshPoints) return nlp_->var(uv_[point][j]);
-  const int M = opt_.control_nodes;
-  const double s = tau_[point] * (M - 1);
-  int m = std::min(static_cast<int>(std::floor(s)), M - 2);
-  const double a = s - m;
-  if (a <= 1e-14) return nlp_->var(nodes_[m][j]);
-  if (a >= 1.0 - 1e-14) return nlp_->var(nodes_[m + 1][j]);
-  return (1.0 - a) * nlp_->var(nodes_[m][j]) + a * nlp_->var(nodes_[m + 1][j]);
+  const ControlTerms t = vars_.controls.terms(j, tau_[point]);
+  Affine e = t.terms[0].weight * nlp_->var(t.terms[0].var);
+  if (t.count > 1) e += t.terms[1].weight * nlp_->var(t.terms[1].var);
+  return e;
 }
 
 std::vector<Affine> DirectCollocation::pointInputs(int i) const {
   const PointLayout pl = problem_.pointLayout();
   std::vector<Affine> in(pl.size());
   in[pl.t()] = timeAt(tau_[i]);
-  for (int s = 0; s < pl.nx; ++s) in[pl.x(s)] = nlp_->var(xv_[i][s]);
+  for (int s = 0; s < pl.nx; ++s) in[pl.x(s)] = nlp_->var(vars_.states[i][s]);
   for (int j = 0; j < pl.nu; ++j) in[pl.u(j)] = controlExpr(i, j);
-  for (int l = 0; l < pl.np; ++l) in[pl.p(l)] = nlp_->var(pv_[l]);
+  for (int l = 0; l < pl.np; ++l) in[pl.p(l)] = nlp_->var(vars_.parameters[l]);
   return in;
 }
 
@@ -261,7 +247,7 @@ Trajectory DirectCollocation::unpack(const double* z) const {
   tr.controls.resize(npts, nu);
   for (int i = 0; i < npts; ++i) {
     tr.time[i] = t0 + tau_[i] * (t1 - t0);
-    for (int s = 0; s < nx; ++s) tr.states(i, s) = nlp_->physical(z, xv_[i][s]);
+    for (int s = 0; s < nx; ++s) tr.states(i, s) = nlp_->physical(z, vars_.states[i][s]);
     for (int j = 0; j < nu; ++j) {
       const Affine a = controlExpr(i, j);
       double v = a.c;
@@ -270,53 +256,15 @@ Trajectory DirectCollocation::unpack(const double* z) const {
     }
   }
   tr.parameters.resize(np);
-  for (int l = 0; l < np; ++l) tr.parameters(l) = nlp_->physical(z, pv_[l]);
+  for (int l = 0; l < np; ++l) tr.parameters(l) = nlp_->physical(z, vars_.parameters[l]);
   return tr;
 }
 
 void DirectCollocation::setGuess(const Trajectory& g) {
   std::vector<double> z(nlp_->numVariables());
   nlp_->startPoint(z.data());
-  const int npts = static_cast<int>(tau_.size());
-  const double t0 = problem_.time.initial;
-  double t1 = problem_.time.guess();
-  if (!g.time.empty() && tf_var_ >= 0) {
-    t1 = std::clamp(g.time.back(), problem_.time.final.lower, problem_.time.final.upper);
-    z[tf_var_] = nlp_->scaledFromPhysical(tf_var_, t1);
-  }
-  // guess times are mapped by normalised time so that guesses of another duration still fit
-  const double g0 = g.time.empty() ? 0.0 : g.time.front();
-  const double g1 = g.time.empty() ? 1.0 : g.time.back();
-  double zl_dummy;
-  (void)zl_dummy;
-  std::vector<double> zl(z.size()), zu(z.size()), gl(nlp_->numConstraints()),
-      gu(nlp_->numConstraints());
-  nlp_->bounds(zl.data(), zu.data(), gl.data(), gu.data());
-  auto put = [&](int var, double v) { z[var] = std::clamp(nlp_->scaledFromPhysical(var, v), zl[var], zu[var]); };
-  for (int s = 0; s < problem_.nx(); ++s) {
-    const int c = indexOf(g.state_names, problem_.states[s].name);
-    if (c < 0) continue;
-    for (int i = 0; i < npts; ++i)
-      put(xv_[i][s], Trajectory::interpolate(g.time, g.states, c, g0 + tau_[i] * (g1 - g0)));
-  }
-  for (int j = 0; j < problem_.nu(); ++j) {
-    const int c = indexOf(g.control_names, problem_.controls[j].name);
-    if (c < 0) continue;
-    if (opt_.controls == ControlMode::MeshPoints) {
-      for (int i = 0; i < npts; ++i)
-        put(uv_[i][j], Trajectory::interpolate(g.time, g.controls, c, g0 + tau_[i] * (g1 - g0)));
-    } else {
-      const int M = opt_.control_nodes;
-      for (int m = 0; m < M; ++m)
-        put(nodes_[m][j], Trajectory::interpolate(g.time, g.controls, c,
-                                                  g0 + (static_cast<double>(m) / (M - 1)) * (g1 - g0)));
-    }
-  }
-  for (int l = 0; l < problem_.np(); ++l) {
-    const int c = indexOf(g.parameter_names, problem_.parameters[l].name);
-    if (c >= 0 && c < g.parameters.size()) put(pv_[l], g.parameters(c));
-  }
-  (void)t0;
+  applyGuess(g, problem_, vars_, *nlp_,
+             [&](int j, double v) { return nlp_->scaledFromPhysical(j, v); }, z);
   nlp_->setStartPoint(z);
 }
 
@@ -326,28 +274,13 @@ std::string DirectCollocation::layoutSummary() const {
   os << (hs ? "hermite_simpson" : "trapezoidal") << ", " << opt_.intervals << " intervals, "
      << tau_.size() << " collocation points\n";
   os << "  variables:   " << nlp_->numVariables() << " (states " << problem_.nx() << " x "
-     << tau_.size() << ", controls ";
-  if (opt_.controls == ControlMode::MeshPoints)
-    os << problem_.nu() << " x " << tau_.size();
-  else
-    os << problem_.nu() << " x " << opt_.control_nodes << " nodes";
-  os << ", parameters " << problem_.np() << (tf_var_ >= 0 ? ", final time 1" : "") << ")\n";
+     << tau_.size() << ", " << vars_.controls.summary();
+  os << ", parameters " << problem_.np() << (vars_.tf >= 0 ? ", final time 1" : "") << ")\n";
   os << "  constraints: " << nlp_->numConstraints() << "\n";
   os << "  Jacobian non-zeros: " << nlp_->jacobianStructure().size() << "\n";
   if (nlp_->hasHessian())
     os << "  Hessian non-zeros (lower triangle): " << nlp_->hessianStructure().size() << "\n";
   return os.str();
-}
-
-double DirectCollocation::maxViolation(const double* z) {
-  const int n = nlp_->numVariables(), m = nlp_->numConstraints();
-  std::vector<double> zl(n), zu(n), gl(m), gu(m), g(m);
-  nlp_->bounds(zl.data(), zu.data(), gl.data(), gu.data());
-  nlp_->constraints(z, g.data());
-  double v = 0.0;
-  for (int i = 0; i < m; ++i) v = std::max({v, gl[i] - g[i], g[i] - gu[i]});
-  for (int j = 0; j < n; ++j) v = std::max({v, zl[j] - z[j], z[j] - zu[j]});
-  return v;
 }
 
 }  // namespace dynopt

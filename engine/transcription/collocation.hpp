@@ -11,7 +11,8 @@
 ///    order).
 /// \f$h = (t_f - t_0)/N\f$; with a free final time h is affine in the tf variable.
 /// Controls are either values at every collocation point, or piecewise-linear *control nodes*
-/// shared by all points (the seed paper's parameterisation; first-order hold).
+/// shared by all points (the seed paper's parameterisation; first-order hold); tied controls
+/// are eliminated. Both are a `ControlLayout` (control_layout.hpp).
 /// Path constraints are imposed at mesh points. Variables are scaled from their bounds.
 #include <memory>
 #include <string>
@@ -21,6 +22,7 @@
 #include "engine/ocp/problem.hpp"
 #include "engine/transcription/affine_nlp.hpp"
 #include "engine/transcription/transcription.hpp"
+#include "engine/transcription/variable_layout.hpp"
 
 namespace dynopt {
 
@@ -43,6 +45,8 @@ class DirectCollocation final : public Transcription {
   AffineNlp& affineNlp() { return *nlp_; }
   const Problem& problem() const { return problem_; }
   const CollocationOptions& options() const { return opt_; }
+  /// Which NLP variables hold the final time, states, controls and parameters.
+  const VariableLayout& layout() const { return vars_; }
 
   /// Grid of collocation points (mesh points and, for Hermite-Simpson, midpoints), as
   /// normalised times tau in [0, 1].
@@ -57,7 +61,7 @@ class DirectCollocation final : public Transcription {
   double finalTime(const double* z) const override;
   /// Largest violation of constraint rows and variable bounds (in the NLP's scaled units:
   /// defects are divided by their state's scale).
-  double maxViolation(const double* z) override;
+  double maxViolation(const double* z) override { return dynopt::maxViolation(*nlp_, z); }
   std::vector<std::pair<std::string, double>> costTerms(const double* z) override {
     return nlp_->objectiveTerms(z);
   }
@@ -72,15 +76,10 @@ class DirectCollocation final : public Transcription {
   Problem problem_;
   CollocationOptions opt_;
   std::unique_ptr<AffineNlp> nlp_;
-  std::vector<double> tau_;          // per collocation point
-  std::vector<std::vector<int>> xv_;  // state variable ids per point
-  std::vector<std::vector<int>> uv_;  // control variable ids per point (MeshPoints)
-  std::vector<std::vector<int>> nodes_;  // control node variable ids (Nodes)
-  std::vector<int> pv_;
-  int tf_var_ = -1;
+  std::vector<double> tau_;       // per collocation point
+  VariableLayout vars_;           // states per collocation point, controls, parameters, tf
   std::vector<int> mesh_point_;  // point index of mesh point k
   int mid_stride_ = 1;           // 2 for HS (points interleave mesh and midpoints)
-  std::vector<int> rows_agg_;    // aggregate per constraint row, for maxViolation
 };
 
 }  // namespace dynopt

@@ -1,0 +1,123 @@
+#pragma once
+/// \file control_layout.hpp
+/// `ControlLayout`: the control parameterisation shared by direct collocation (controls at the
+/// mesh points, or control nodes) and the single and multiple shooting transcriptions — which
+/// NLP variables hold which control at which slot, the interpolation between slots, and the
+/// derivative of a plant control with respect to those variables.
+///
+/// **Free and tied controls.** With the problem's ties (`Problem::control_ties`) the plant's
+/// controls are \f$u_c = s_c\, v_{f(c)}\f$: v are the *free* controls (the controls that are not
+/// tied, in plant order), f(c) the free control behind c (c itself when c is free) and
+/// \f$s_c = \pm 1\f$ the tie's sign (1 for a free control). Tied controls have no NLP variables.
+/// A free control's variables carry `Problem::freeControlInfo` (its bounds intersected with those
+/// of the controls tied to it).
+///
+/// **Slots.** Every free control i has one NLP variable \f$V_{k,i}\f$ per slot k = 0..S-1, at the
+/// equally spaced normalised times \f$\tau_k = k/(S-1)\f$: a slot per collocation point
+/// (`Kind::Points`, collocation with `controls: mesh`) or per control node (`Kind::Nodes`,
+/// collocation with `controls: nodes` and both shooting transcriptions). Between slots the
+/// control is linear (first-order hold): with \f$\sigma = \tau (S-1)\f$,
+/// \f$m = \min(\lfloor\sigma\rfloor, S-2)\f$ and \f$a = \sigma - m\f$,
+/// \f[ v_i(\tau) = (1-a)\,V_{m,i} + a\,V_{m+1,i}, \qquad
+///     u_c(\tau) = s_c\, v_{f(c)}(\tau), \qquad
+///     \frac{\partial u_c}{\partial V_{k,i}} = [i = f(c)]\; s_c\, w_k(\tau), \f]
+/// \f$w_m = 1-a\f$, \f$w_{m+1} = a\f$, other weights 0; a within \f$10^{-14}\max(1, \sigma)\f$ of 0
+/// or 1 (rounding of \f$\tau_k (S-1)\f$) snaps to the one slot, so at a slot's own time the
+/// control is that slot's variable alone. The weights are
+/// physical (per unit of the variable's physical value); a transcription multiplies them by the
+/// variable's scale for derivatives with respect to the scaled NLP variable.
+///
+/// **Variables.** Slot k of free control i is bounded by the free control's bounds,
+/// intersected with its initial bounds at k = 0 and its final bounds at k = S-1; it is scaled
+/// from the whole-motion bounds (`scaling.hpp`) and starts at `midpointGuess` at \f$\tau_k\f$.
+/// The transcription adds the variables (`addSlot`) where its variable order wants them:
+/// collocation interleaves slot k with the states of point k, shooting adds all nodes after the
+/// shooting-node states.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "engine/ocp/problem.hpp"
+
+namespace dynopt {
+
+/// An NLP variable to be added: physical bounds and guess, v = scale * z + offset.
+struct VariableSpec {
+  std::string name;
+  Bounds bounds;
+  double guess = 0.0;
+  double scale = 1.0;
+  double offset = 0.0;
+};
+
+/// One term of a control's value: weight * (physical value of NLP variable `var`).
+struct ControlTerm {
+  int var = -1;
+  double weight = 0.0;
+};
+
+/// The one or two terms of a control's value at an instant.
+struct ControlTerms {
+  std::array<ControlTerm, 2> terms;
+  int count = 0;
+  const ControlTerm* begin() const { return terms.data(); }
+  const ControlTerm* end() const { return terms.data() + count; }
+};
+
+class ControlLayout {
+ public:
+  enum class Kind {
+    Points,  ///< a slot per collocation point (variables named "u@k")
+    Nodes    ///< a slot per control node (variables named "u#nodek")
+  };
+
+  ControlLayout() = default;
+  /// Layout of the problem's controls on `slots` equally spaced slots (>= 2).
+  ControlLayout(const Problem& problem, Kind kind, int slots);
+
+  Kind kind() const { return kind_; }
+  int numControls() const { return static_cast<int>(source_.size()); }  ///< plant controls
+  int numFree() const { return static_cast<int>(free_.size()); }
+  int numTied() const { return numControls() - numFree(); }
+  int numSlots() const { return static_cast<int>(tau_.size()); }
+  /// Normalised times of the slots (S values, 0 to 1).
+  const std::vector<double>& slotTau() const { return tau_; }
+
+  /// Plant control of free control i.
+  int plantControl(int i) const { return free_[i]; }
+  /// Free control behind plant control c (f(c)) and its sign s_c.
+  int freeIndex(int c) const { return source_[c].free; }
+  double sign(int c) const { return source_[c].sign; }
+  /// Bounds, scale and guess of free control i (Problem::freeControlInfo).
+  const VariableInfo& freeInfo(int i) const { return info_[i]; }
+
+  /// The NLP variable of free control i at slot k, before it is added.
+  VariableSpec variable(int k, int i) const;
+  /// Adds the variables of slot k (free controls in order) through add(VariableSpec) -> id.
+  template <class Add>
+  void addSlot(int k, Add&& add) {
+    for (int i = 0; i < numFree(); ++i) var_[k][i] = add(variable(k, i));
+  }
+  /// NLP variable of free control i at slot k (after addSlot).
+  int var(int k, int i) const { return var_[k][i]; }
+
+  /// Plant control c at normalised time tau as weighted NLP variables (sign included).
+  ControlTerms terms(int c, double tau) const;
+
+  /// "controls 2 x 51" or "controls 27 free (27 tied) x 16 nodes", for layout summaries.
+  std::string summary() const;
+
+ private:
+  struct Source {
+    int free = 0;
+    double sign = 1.0;
+  };
+  Kind kind_ = Kind::Nodes;
+  std::vector<double> tau_;
+  std::vector<int> free_;
+  std::vector<Source> source_;
+  std::vector<VariableInfo> info_;
+  std::vector<std::vector<int>> var_;  // [slot][free control]
+};
+
+}  // namespace dynopt
