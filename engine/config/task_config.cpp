@@ -84,6 +84,10 @@ void GuessConfig::validate(const ConfigChecker& c) const {
     c.fail("result", "give either 'file' or 'result', not both");
 }
 
+void TiedControlConfig::validate(const ConfigChecker& c) const {
+  if (sign != 1.0 && sign != -1.0) c.fail("sign", "must be 1 or -1 (u_to = sign * u_from)");
+}
+
 void TaskConfig::validate(const ConfigChecker& c) const {
   if (name.empty()) c.fail("name", "must not be empty");
   for (char ch : name)

@@ -17,6 +17,7 @@
 ///   path_constraints: []
 ///   endpoint_constraints: []
 ///   point_constraints: [ { type: bounds, variable: x, at: 0.5, lower: 0.4 } ]  # at tau = 0.5
+///   tied_controls: [ { from: "e/*_r", to: "e/*_l" } ]   # u_to = sign * u_from, not NLP variables
 /// transcription: { type: hermite_simpson, intervals: 50 }
 /// solver: { type: ipopt, hessian: exact, tolerance: 1.0e-8 }
 /// output: { dir: results/double_integrator, write_sto: true }
@@ -125,6 +126,26 @@ struct GuessConfig {
   bool operator==(const GuessConfig&) const = default;
 };
 
+/// One entry of `problem.tied_controls` (ProblemBuilder::tieControls).
+struct TiedControlConfig {
+  std::string from;
+  std::string to;
+  double sign = 1.0;
+
+  template <class V>
+  void visit(V& v) {
+    v("from", from, "-", "the free control(s): a control name or a pattern with one '*'",
+      {.required = true});
+    v("to", to, "-",
+      "the tied control(s): a name or a pattern with one '*'; each match equals sign times the "
+      "'from' match whose '*' stands for the same text (one to one)",
+      {.required = true});
+    v("sign", sign, "-", "u_to = sign * u_from over the whole motion: 1 or -1");
+  }
+  void validate(const ConfigChecker& c) const;
+  bool operator==(const TiedControlConfig&) const = default;
+};
+
 /// `problem`.
 struct ProblemConfig {
   TimeConfig time;
@@ -136,6 +157,7 @@ struct ProblemConfig {
   std::vector<PathConstraintComponent> path_constraints;
   std::vector<EndpointConstraintComponent> endpoint_constraints;
   std::vector<PointConstraintComponent> point_constraints;
+  std::vector<TiedControlConfig> tied_controls;
 
   template <class V>
   void visit(V& v) {
@@ -153,6 +175,10 @@ struct ProblemConfig {
     v("point_constraints", point_constraints, "-",
       "constraints at one normalised time tau in [0, 1] inside the motion (dynopt describe "
       "point_constraint)");
+    v("tied_controls", tied_controls, "-",
+      "controls equal to others (u_to = sign * u_from, e.g. left = right excitations): they are "
+      "not NLP variables (the free control's bounds become the intersection of the pair's); "
+      "results still list every control");
   }
   bool operator==(const ProblemConfig&) const = default;
 };

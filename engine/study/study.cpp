@@ -93,6 +93,19 @@ void Study::buildProblem(const RegistrySet& reg) {
   applyBounds(c.problem.final, "final", BoundsPart::Final);
   for (const auto& [glob, v] : c.problem.guess.values.items)
     located(m, joinPath("problem.guess.values", glob), [&] { return b.setGuess(glob, v); });
+  for (size_t i = 0; i < c.problem.tied_controls.size(); ++i) {  // after the bounds
+    const TiedControlConfig& t = c.problem.tied_controls[i];
+    const std::string at = indexPath("problem.tied_controls", i);
+    try {
+      b.tieControls(t.from, t.to, t.sign);
+    } catch (const ControlTieError& e) {
+      using F = ControlTieError::Field;
+      m.fail(e.field == F::Tie ? at : joinPath(at, e.field == F::From ? "from"
+                                                   : e.field == F::To ? "to"
+                                                                      : "sign"),
+             e.what());
+    }
+  }
 
   // costs and constraints
   GoalContext g;
