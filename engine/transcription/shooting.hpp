@@ -7,7 +7,10 @@
 /// **Controls.** Each control is the piecewise-linear interpolant of M nodes equally spaced in
 /// normalised time \f$\tau_m = m/(M-1)\f$, shared by all shooting intervals (first-order hold).
 /// Node bounds are the control's bounds, intersected with its initial / final bounds on the
-/// first / last node.
+/// first / last node. Tied controls (`Problem::control_ties`) have no nodes of their own: the
+/// `ControlLayout` (control_layout.hpp, shared with collocation) maps them to their free control
+/// and sign, and CVODES integrates with the free node values as sensitivity parameters
+/// (`PiecewiseLinearControl::sources`).
 ///
 /// **Shooting.** [0, 1] is split into K equal intervals \f$[\tau_k, \tau_{k+1}]\f$. Each is
 /// integrated from its start state by `CvodesIntegrator` (BDF, tolerances rtol/atol) with
@@ -15,8 +18,8 @@
 /// \f$\Phi_k\f$ and \f$\partial\Phi_k / \partial(x_k, U, p, t_f)\f$. K = 1 is single shooting.
 ///
 /// **NLP variables** (scaled from bounds exactly as in direct collocation, `scaling.hpp`):
-/// [t_f if free] [x_0 .. x_{K-1}] [control nodes U_0 .. U_{M-1}] [p]. x_0 carries the problem's
-/// initial bounds; x_k (k > 0) the whole-motion state bounds.
+/// [t_f if free] [x_0 .. x_{K-1}] [control nodes U_0 .. U_{M-1} of the free controls] [p]. x_0
+/// carries the problem's initial bounds; x_k (k > 0) the whole-motion state bounds.
 ///
 /// **Start point.** As in collocation (explicit guesses, else bound midpoints), except that the
 /// interior shooting-node states x_1 .. x_{K-1} start from a forward simulation of the start

@@ -9,6 +9,7 @@
 #include "engine/integration/cvodes_integrator.hpp"
 #include "engine/ocp/functions.hpp"
 #include "tests/engine/shooting/shooting_problems.hpp"
+#include "tests/support/integrators.hpp"
 
 using namespace dynopt;
 using namespace dynopt::shooting_test;
@@ -51,6 +52,7 @@ double sensitivityError(const IntegrationCase& s, double rtol, std::string* wher
     v.insert(v.end(), x.q.data(), x.q.data() + x.q.size());
     return v;
   };
+  const int nv = r.nv;  // node values per node: nu, or the free controls with sources
   auto central = [&](int j, double h) {
     IntegrationRequest a = fr, b = fr;
     PiecewiseLinearControl ua = s.u, ub = s.u;
@@ -59,13 +61,13 @@ double sensitivityError(const IntegrationCase& s, double rtol, std::string* wher
     if (j < nx) {
       pa = &a.x_a[j];
       pb = &b.x_a[j];
-    } else if (j < nx + r.num_nodes * nu) {
-      const int m = r.first_node + (j - nx) / nu, c = (j - nx) % nu;
+    } else if (j < nx + r.num_nodes * nv) {
+      const int m = r.first_node + (j - nx) / nv, c = (j - nx) % nv;
       pa = &ua.values(m, c);
       pb = &ub.values(m, c);
-    } else if (j < nx + r.num_nodes * nu + np) {
-      pa = &a.p[j - nx - r.num_nodes * nu];
-      pb = &b.p[j - nx - r.num_nodes * nu];
+    } else if (j < nx + r.num_nodes * nv + np) {
+      pa = &a.p[j - nx - r.num_nodes * nv];
+      pb = &b.p[j - nx - r.num_nodes * nv];
     } else {
       pa = &a.duration;
       pb = &b.duration;
@@ -80,9 +82,9 @@ double sensitivityError(const IntegrationCase& s, double rtol, std::string* wher
   std::vector<double> theta(r.numTheta());
   for (int j = 0; j < r.numTheta(); ++j) {
     if (j < nx) theta[j] = fr.x_a[j];
-    else if (j < nx + r.num_nodes * nu)
-      theta[j] = s.u.values(r.first_node + (j - nx) / nu, (j - nx) % nu);
-    else if (j < nx + r.num_nodes * nu + np) theta[j] = fr.p[j - nx - r.num_nodes * nu];
+    else if (j < nx + r.num_nodes * nv)
+      theta[j] = s.u.values(r.first_node + (j - nx) / nv, (j - nx) % nv);
+    else if (j < nx + r.num_nodes * nv + np) theta[j] = fr.p[j - nx - r.num_nodes * nv];
     else theta[j] = fr.duration;
   }
   double worst = 0.0;
@@ -183,6 +185,68 @@ TEST(CvodesIntegrator, GoddardSensitivitiesMatchFiniteDifferences) {
   const double e = sensitivityError(s, 1e-10, &where);
   std::printf("goddard: max relative sensitivity error %.2e (%s)\n", e, where.c_str());
   EXPECT_LE(e, 1e-6) << where;
+}
+
+TEST(CvodesIntegrator, ControlSourcesMapFreeNodeValues) {
+  // three integrators a, b, c driven by two free controls: u_a = v_0, u_b = -v_0, u_c = v_1 (tied
+  // controls), with a quadrature nonlinear in the controls
+  IntegrationCase s;
+  s.plant = known::makeIntegrators({"a", "b", "c"});
+  const auto pl = s.plant->pointLayout();
+  s.integrands = {makePowerSum(pl.size(), {{pl.u(0), 1.0, 0.3}, {pl.u(1), 2.0, 0.0},
+                                           {pl.u(2), 0.5, -0.2}, {pl.x(0), 1.0, 0.0}},
+                               4.0, 0.0, "quartic")};
+  s.rq.duration = 1.3;
+  s.rq.tau_a = 0.15;
+  s.rq.tau_b = 0.9;
+  s.rq.x_a = (Eigen::VectorXd(6) << 0.1, -0.2, 0.3, 0.0, -0.1, 0.2).finished();
+  s.rq.p.resize(0);
+  s.rq.output_tau = {0.5};
+  s.rq.duration_sensitivity = true;
+  s.u.tau = {0.0, 0.25, 0.5, 0.75, 1.0};
+  s.u.values.resize(5, 2);
+  s.u.values << 0.5, 1.0, -1.0, 0.2, 0.3, -0.4, 1.2, 0.0, -0.6, 0.7;
+  s.u.sources = {{0, 1.0}, {0, -1.0}, {1, 1.0}};
+  std::string where;
+  const double e = sensitivityError(s, 1e-10, &where);
+  std::printf("control sources: max relative sensitivity error %.2e (%s)\n", e, where.c_str());
+  EXPECT_LE(e, 1e-6) << where;
+
+  // the same motion as the plant's three controls given explicitly; theta has 2 columns per
+  // node instead of 3, and the free columns are the chain rule of the explicit ones
+  IntegrationCase x = s;
+  x.u.sources.clear();
+  x.u.values.resize(5, 3);
+  x.u.values << s.u.values.col(0), -s.u.values.col(0), s.u.values.col(1);
+  CvodesOptions o;
+  o.rtol = 1e-10;
+  o.atol = 1e-12;
+  o.sensitivity_error_control = false;  // the states alone choose the steps: same steps
+  CvodesIntegrator ia(s.plant->dynamics(), s.integrands, 6, 3, 0, o),
+      ib(s.plant->dynamics(), s.integrands, 6, 3, 0, o);
+  s.rq.sensitivities = x.rq.sensitivities = true;
+  const auto ra = ia.integrate(s.rq, s.u), rb = ib.integrate(x.rq, x.u);
+  EXPECT_EQ(ra.x_b, rb.x_b);  // bit-identical states
+  EXPECT_EQ(ra.q, rb.q);
+  ASSERT_EQ(ra.nv, 2);
+  ASSERT_EQ(rb.nv, 3);
+  ASSERT_EQ(ra.numTheta(), rb.numTheta() - ra.num_nodes);
+  for (int m = ra.first_node; m < ra.first_node + ra.num_nodes; ++m) {
+    const Eigen::VectorXd dv0 = rb.S_x.col(rb.thetaNode(m, 0)) - rb.S_x.col(rb.thetaNode(m, 1));
+    EXPECT_LE((ra.S_x.col(ra.thetaNode(m, 0)) - dv0).cwiseAbs().maxCoeff(), 1e-9) << m;
+    EXPECT_LE((ra.S_x.col(ra.thetaNode(m, 1)) - rb.S_x.col(rb.thetaNode(m, 2))).cwiseAbs().maxCoeff(),
+              1e-9);
+    const double dq0 = rb.S_q(0, rb.thetaNode(m, 0)) - rb.S_q(0, rb.thetaNode(m, 1));
+    EXPECT_NEAR(ra.S_q(0, ra.thetaNode(m, 0)), dq0, 1e-9 * std::max(1.0, std::abs(dq0)));
+  }
+  EXPECT_LE((ra.S_x.col(ra.thetaDuration()) - rb.S_x.col(rb.thetaDuration())).cwiseAbs().maxCoeff(),
+            1e-9);
+  // sources must name a column of the values, one per plant control
+  x = s;
+  x.u.sources[2].column = 2;
+  EXPECT_THROW(ia.integrate(x.rq, x.u), InputError);
+  x.u.sources.pop_back();
+  EXPECT_THROW(ia.integrate(x.rq, x.u), InputError);
 }
 
 TEST(CvodesIntegrator, TolerancesAreHonoured) {
