@@ -20,7 +20,8 @@ Bounds mapped(const Bounds& b, double sign) { return sign > 0 ? b : Bounds{-b.up
 /// nothing when `name` does not match. Patterns hold at most one '*' (checked by the caller).
 std::optional<std::string> starValue(const std::string& pattern, const std::string& name) {
   const size_t star = pattern.find('*');
-  if (star == std::string::npos) return name == pattern ? std::optional<std::string>("") : std::nullopt;
+  if (star == std::string::npos)
+    return name == pattern ? std::optional<std::string>("") : std::nullopt;
   const std::string pre = pattern.substr(0, star), post = pattern.substr(star + 1);
   if (name.size() < pre.size() + post.size() || name.compare(0, pre.size(), pre) != 0 ||
       name.compare(name.size() - post.size(), post.size(), post) != 0)

@@ -143,7 +143,8 @@ ShootingTranscription::Impl::Impl(const Problem& problem, const ShootingOptions&
     } else {
       r.fn = std::make_unique<FnUse>(c.fn);
     }
-    if (c.normalise == Normalisation::Displacement) r.disp = std::make_unique<FnUse>(c.displacement);
+    if (c.normalise == Normalisation::Displacement)
+      r.disp = std::make_unique<FnUse>(c.displacement);
     costs_.push_back(std::move(r));
   }
   const CvodesOptions co = cvodesOptions(opt_);

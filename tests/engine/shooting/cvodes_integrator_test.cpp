@@ -234,13 +234,13 @@ TEST(CvodesIntegrator, ControlSourcesMapFreeNodeValues) {
   for (int m = ra.first_node; m < ra.first_node + ra.num_nodes; ++m) {
     const Eigen::VectorXd dv0 = rb.S_x.col(rb.thetaNode(m, 0)) - rb.S_x.col(rb.thetaNode(m, 1));
     EXPECT_LE((ra.S_x.col(ra.thetaNode(m, 0)) - dv0).cwiseAbs().maxCoeff(), 1e-9) << m;
-    EXPECT_LE((ra.S_x.col(ra.thetaNode(m, 1)) - rb.S_x.col(rb.thetaNode(m, 2))).cwiseAbs().maxCoeff(),
-              1e-9);
+    const Eigen::VectorXd dv1 = rb.S_x.col(rb.thetaNode(m, 2));
+    EXPECT_LE((ra.S_x.col(ra.thetaNode(m, 1)) - dv1).cwiseAbs().maxCoeff(), 1e-9) << m;
     const double dq0 = rb.S_q(0, rb.thetaNode(m, 0)) - rb.S_q(0, rb.thetaNode(m, 1));
     EXPECT_NEAR(ra.S_q(0, ra.thetaNode(m, 0)), dq0, 1e-9 * std::max(1.0, std::abs(dq0)));
   }
-  EXPECT_LE((ra.S_x.col(ra.thetaDuration()) - rb.S_x.col(rb.thetaDuration())).cwiseAbs().maxCoeff(),
-            1e-9);
+  const Eigen::VectorXd dT = rb.S_x.col(rb.thetaDuration());
+  EXPECT_LE((ra.S_x.col(ra.thetaDuration()) - dT).cwiseAbs().maxCoeff(), 1e-9);
   // sources must name a column of the values, one per plant control
   x = s;
   x.u.sources[2].column = 2;
