@@ -19,7 +19,8 @@ void IncisorOpeningConfig::validate(const ConfigChecker& c) const {
   if (mode != "open" && mode != "closed")
     c.fail("mode", "expected open or closed, got '" + mode + "'" +
                        didYouMean(mode, {"open", "closed"}));
-  if (c.given("amplitude") && mode == "closed")
+  // (the default value is accepted: config.resolved.yaml writes every field)
+  if (c.given("amplitude") && mode == "closed" && amplitude != IncisorOpeningConfig{}.amplitude)
     c.fail("amplitude", "'amplitude' applies to mode open only");
   if (closed_height && !std::isfinite(*closed_height))
     c.fail("closed_height", "must be a finite height (m)");

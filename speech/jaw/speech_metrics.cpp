@@ -1,7 +1,5 @@
 #include "speech/jaw/speech_metrics.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +16,7 @@
 #include "engine/core/error.hpp"
 #include "engine/io/table_io.hpp"
 #include "tasks/musculoskeletal/musculoskeletal_setup.hpp"
+#include "tasks/results/run_folder.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
@@ -135,46 +134,16 @@ std::string muscleGroup(const std::string& m) {
   return "other";
 }
 
-ordered_json computeSpeechMetrics(const fs::path& dir) {
-  const fs::path resolved = dir / "config.resolved.yaml";
-  for (const char* f : {"config.resolved.yaml", "states.csv", "controls.csv", "summary.json"})
-    if (!fs::exists(dir / f)) throw InputError(dir.string() + ": no " + f + " (not a dynopt results folder?)");
-
-  // the plant, exactly as the run built it, from the resolved task (read directly rather than
-  // through the task reader, so that only the plant keys matter)
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(resolved.string());
-  } catch (const YAML::Exception& e) {
-    throw InputError(resolved.string() + ": " + e.what());
-  }
-  const YAML::Node pl = root["plant"];
-  if (!pl || !pl["type"] || pl["type"].as<std::string>() != "musculoskeletal" || !pl["model"])
-    throw InputError(resolved.string() + ": expected a musculoskeletal plant with a model file");
-  bodies::MusculoskeletalPlantOptions po;
-  if (pl["reserve_coordinates"])
-    po.reserve_coordinates = pl["reserve_coordinates"].as<std::vector<std::string>>();
-  if (pl["reserve_optimal_force"]) po.reserve_optimal_force = pl["reserve_optimal_force"].as<double>();
-  if (pl["reserve_bound"]) po.reserve_bound = pl["reserve_bound"].as<double>();
-  if (pl["min_excitation"]) po.min_excitation = pl["min_excitation"].as<double>();
-  if (pl["metabolic_model"] && !pl["metabolic_model"].as<std::string>().empty())
-    po.metabolic_model = bodies::metabolicModelNamed(pl["metabolic_model"].as<std::string>());
-  if (pl["implicit_multibody"]) po.implicit_multibody = pl["implicit_multibody"].as<bool>();
-  if (pl["acceleration_bound"]) po.acceleration_bound = pl["acceleration_bound"].as<double>();
-  if (pl["rigid_tendons"]) po.rigid_tendons = pl["rigid_tendons"].as<std::vector<std::string>>();
-  fs::path model_file = pl["model"].as<std::string>();
-  if (model_file.is_relative()) model_file = dir / model_file;
-  const tasks::MusculoskeletalSetup setup = tasks::loadMusculoskeletalSetup(model_file.string(), po);
-  const PlantPtr plant = setup.plant;
-  const bodies::ModelDescription& model = setup.model;
-
-  const Table st = readTable(dir / "states.csv");
-  const Table ct = readTable(dir / "controls.csv");
-  const Trajectory tr = trajectoryFromTables({st, ct}, plant->stateNames(), plant->controlNames());
+ordered_json computeSpeechMetrics(const fs::path& dir, const RegistrySet& reg) {
+  // the plant, exactly as the run built it, from the resolved task (the strict task reader:
+  // a bad config.resolved.yaml fails with FILE:LINE:COL)
+  const tasks::MusculoskeletalRun run = tasks::readMusculoskeletalRun(dir, reg);
+  const PlantPtr plant = run.run.plant;
+  const bodies::ModelDescription& model = run.setup.model;
+  const Trajectory& tr = run.run.trajectory;
   const int n = tr.size();
   if (n < 3) throw InputError(dir.string() + ": fewer than 3 trajectory rows");
-  const std::string ttype =
-      root["transcription"] && root["transcription"]["type"] ? root["transcription"]["type"].as<std::string>() : "";
+  const std::string ttype = run.run.task.config.transcription.type;
   const bool simpson = ttype == "hermite_simpson" || ttype == "hs";
 
   // outputs to evaluate
@@ -198,27 +167,14 @@ ordered_json computeSpeechMetrics(const fs::path& dir) {
       outs.push_back("marker_velocity/" + mk + "/x");
       outs.push_back("marker_velocity/" + mk + "/y");
     }
-  const PointFunctionPtr fn = plant->outputs(outs);
-  auto ws = fn->createWorkspace();
-  const PointLayout L = plant->pointLayout();
-  std::vector<std::vector<double>> Y(outs.size(), std::vector<double>(n));
-  std::vector<double> w(L.size()), y(outs.size());
-  for (int k = 0; k < n; ++k) {
-    w[0] = tr.time[k];
-    for (int i = 0; i < L.nx; ++i) w[L.x(i)] = tr.states(k, i);
-    for (int j = 0; j < L.nu; ++j) w[L.u(j)] = tr.controls(k, j);
-    for (int l = 0; l < L.np; ++l) w[L.p(l)] = tr.parameters.size() > l ? tr.parameters(l) : 0.0;
-    fn->eval(ws.get(), w.data(), y.data());
-    for (size_t r = 0; r < outs.size(); ++r) Y[r][k] = y[r];
-  }
+  const std::vector<std::vector<double>> Y = tasks::evaluateOutputs(*plant, tr, outs);
   auto series = [&](const std::string& name) -> const std::vector<double>& {
     return Y[std::find(outs.begin(), outs.end(), name) - outs.begin()];
   };
 
   const double T = tr.time.back() - tr.time.front();
   const double f = 1.0 / T;
-  std::ifstream sin(dir / "summary.json");
-  const nlohmann::json summary = nlohmann::json::parse(sin);
+  const auto& summary = run.run.summary;
 
   ordered_json j;
   j["frequency_hz"] = f;
@@ -361,8 +317,8 @@ ordered_json computeSpeechMetrics(const fs::path& dir) {
   return j;
 }
 
-ordered_json writeSpeechMetrics(const fs::path& dir) {
-  ordered_json j = computeSpeechMetrics(dir);
+ordered_json writeSpeechMetrics(const fs::path& dir, const RegistrySet& reg) {
+  ordered_json j = computeSpeechMetrics(dir, reg);
   const std::string csv = j["_paths_csv"].get<std::string>();
   j.erase("_paths_csv");
   writeAtomic(dir / "speech_paths.csv", csv);
@@ -403,7 +359,7 @@ void cachePathSurrogates(const fs::path& model_file) {
               model.path_surrogates.size(), rep.max_error * 1e6, rep.worst_muscle.c_str());
 }
 
-int speechMain(const std::vector<std::string>& args) {
+int speechMain(const std::vector<std::string>& args, const RegistrySet& reg) {
   static const char* usage =
       "usage: dynopt speech metrics DIR...\n\n"
       "Post-processes jaw-cycle result folders (dynopt run of configs/speech/*.yaml): writes\n"
@@ -428,7 +384,7 @@ int speechMain(const std::vector<std::string>& args) {
     throw InputError("speech: unknown subcommand '" + args[0] + "' (dynopt speech --help)");
   if (args.size() < 2) throw InputError("speech metrics: no result folder given");
   for (size_t i = 1; i < args.size(); ++i) {
-    const ordered_json j = writeSpeechMetrics(args[i]);
+    const ordered_json j = writeSpeechMetrics(args[i], reg);
     std::printf("%s: f %.3g Hz, opening %.2f mm, energy %.5g J/cycle, %.5g W, peak excitation "
                 "%.3f (%s)\n",
                 args[i].c_str(), j["frequency_hz"].get<double>(),

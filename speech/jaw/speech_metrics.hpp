@@ -7,8 +7,9 @@
 /// `dynopt speech metrics DIR...`; a sweep tabulates them with metric paths
 /// `speech_metrics.json:energy.per_cycle_J` (see engine/sweep/sweep.hpp).
 ///
-/// **Inputs.** `config.resolved.yaml` (the plant is rebuilt from it), `states.csv`,
-/// `controls.csv` and `summary.json` of the folder. The plant outputs `metabolic_rate`,
+/// **Inputs.** `config.resolved.yaml` (read by the task reader and the plant rebuilt from it,
+/// tasks/results/run_folder.hpp), `states.csv`, `controls.csv` and `summary.json` of the
+/// folder. The plant outputs `metabolic_rate`,
 /// `metabolic/<term>`, `metabolic_rate/<muscle>`, `marker/<name>/x|y` are evaluated at every
 /// row of the solution grid.
 ///
@@ -35,18 +36,24 @@
 #include <string>
 #include <vector>
 
+namespace dynopt {
+class RegistrySet;
+}
+
 namespace dynopt::speech {
 
 /// Muscle-group membership by name (the jaw_hyoid.yaml names).
 std::string muscleGroup(const std::string& muscle);
 
 /// Computes the metrics of a result folder. \throws InputError when files are missing or the
-/// folder is not a musculoskeletal run
-nlohmann::ordered_json computeSpeechMetrics(const std::filesystem::path& dir);
+/// folder is not a musculoskeletal run (`reg`: the registries the run used, registerAll)
+nlohmann::ordered_json computeSpeechMetrics(const std::filesystem::path& dir,
+                                            const RegistrySet& reg);
 
 /// computeSpeechMetrics + atomic write of speech_metrics.json and speech_paths.csv; returns
 /// the metrics.
-nlohmann::ordered_json writeSpeechMetrics(const std::filesystem::path& dir);
+nlohmann::ordered_json writeSpeechMetrics(const std::filesystem::path& dir,
+                                          const RegistrySet& reg);
 
 /// Fits the path surrogates of a hand-written model file and appends them as a generated
 /// `path_surrogates` section (replacing an earlier generated one; the rest of the file, with
@@ -56,6 +63,6 @@ void cachePathSurrogates(const std::filesystem::path& model_file);
 /// `dynopt speech ...` (argv after "speech"): `metrics DIR...` writes the files of each folder
 /// and prints one line per folder; `cache-paths MODEL.yaml` runs cachePathSurrogates. Returns
 /// the exit code (0, or 2 for bad input).
-int speechMain(const std::vector<std::string>& args);
+int speechMain(const std::vector<std::string>& args, const RegistrySet& reg);
 
 }  // namespace dynopt::speech

@@ -10,7 +10,8 @@
 
 namespace dynopt::tasks {
 
-PlantPtr buildMusculoskeletalPlant(const MusculoskeletalPlantConfig& c, const PlantContext& ctx) {
+MusculoskeletalSetup buildMusculoskeletalSetup(const MusculoskeletalPlantConfig& c,
+                                               const PlantContext& ctx) {
   namespace fs = std::filesystem;
   fs::path file(c.model.path);
   if (file.is_relative()) file = ctx.base_dir / file;
@@ -39,7 +40,11 @@ PlantPtr buildMusculoskeletalPlant(const MusculoskeletalPlantConfig& c, const Pl
                "no coordinate matches '" + c.reserve_coordinates[k] + "'" +
                    didYouMean(c.reserve_coordinates[k], names));
   }
-  return s.plant;
+  return s;
+}
+
+PlantPtr buildMusculoskeletalPlant(const MusculoskeletalPlantConfig& c, const PlantContext& ctx) {
+  return buildMusculoskeletalSetup(c, ctx).plant;
 }
 
 void registerMusculoskeletal(RegistrySet& reg) {

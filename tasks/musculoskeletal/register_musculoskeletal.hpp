@@ -22,6 +22,7 @@
 
 #include "bodies/models/musculoskeletal_plant.hpp"
 #include "engine/config/config_io.hpp"
+#include "tasks/musculoskeletal/musculoskeletal_setup.hpp"
 
 namespace dynopt {
 class RegistrySet;
@@ -48,6 +49,10 @@ struct MusculoskeletalPlantConfig : bodies::MusculoskeletalPlantOptions {
 
 /// Builds the plant; a missing model file fails at the `model` key (file:line of the task).
 PlantPtr buildMusculoskeletalPlant(const MusculoskeletalPlantConfig& c, const PlantContext& ctx);
+/// The same, returning the model description and path models with the plant (for readers of
+/// result folders that need the model's geometry, tasks/results/run_folder.hpp).
+MusculoskeletalSetup buildMusculoskeletalSetup(const MusculoskeletalPlantConfig& c,
+                                               const PlantContext& ctx);
 
 void registerMusculoskeletal(RegistrySet& reg);
 
