@@ -19,7 +19,7 @@
 ///   point_constraints: [ { type: bounds, variable: x, at: 0.5, lower: 0.4 } ]  # at tau = 0.5
 /// transcription: { type: hermite_simpson, intervals: 50 }
 /// solver: { type: ipopt, hessian: exact, tolerance: 1.0e-8 }
-/// output: { dir: results/double_integrator, write_sto: true }
+/// output: { dir: results/double_integrator, write_sto: true, report: true }
 /// ```
 #include <filesystem>
 #include <memory>
@@ -161,12 +161,17 @@ struct ProblemConfig {
 struct OutputConfig {
   std::string dir;  ///< results folder; empty = results/<name> (relative to the current dir)
   bool write_sto = true;
+  bool report = true;
 
   template <class V>
   void visit(V& v) {
     v("dir", dir, "-",
       "results folder, relative to the current directory (empty = results/<name>)");
     v("write_sto", write_sto, "-", "also write solution.sto (OpenSim storage)");
+    v("report", report, "-",
+      "write report.html after the run, a self-contained page with the summary, plots and an "
+      "animation, for plants that have a report post step (dynopt describe post_step); "
+      "false skips it (dynopt report DIR makes one later)");
   }
   bool operator==(const OutputConfig&) const = default;
 };

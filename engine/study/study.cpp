@@ -10,6 +10,7 @@
 #include "engine/core/timer.hpp"
 #include "engine/io/result_writer.hpp"
 #include "engine/io/table_io.hpp"
+#include "engine/study/post_steps.hpp"
 
 namespace dynopt {
 
@@ -389,11 +390,14 @@ RunOutcome runTask(const LoadedTask& task, const RegistrySet& reg, const RunOpti
   ro.write_sto = task.config.output.write_sto;
   ro.force = opt.force;
   writeResultFolder(dir, out.solution, resolvedYaml(task.config), ro);
-  const std::string line = "dynopt: results written to " + dir.string();
-  if (opt.log)
-    opt.log(line);
-  else
-    std::cerr << line << '\n';
+  const auto log = [&](const std::string& line) {
+    if (opt.log)
+      opt.log(line);
+    else
+      std::cerr << line << '\n';
+  };
+  log("dynopt: results written to " + dir.string());
+  out.failed_post_steps = runPostSteps({task, out.solution, dir, reg, log});  // post_steps.hpp
   out.exit_code = out.solution.converged ? 0 : 3;
   return out;
 }

@@ -11,6 +11,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "engine/config/task_config.hpp"
 #include "engine/function/derivative_check.hpp"
@@ -78,10 +79,12 @@ struct RunOutcome {
   Solution solution;
   std::filesystem::path dir;  ///< the results folder written
   int exit_code = 0;          ///< 0 converged, 3 not converged (the CLI's convention)
+  std::vector<std::string> failed_post_steps;  ///< post steps that threw (post_steps.hpp)
 };
 
 /// Checks the results folder is free, builds the study, optionally checks derivatives,
-/// solves and writes the results folder atomically. Throws InputError for bad input (nothing
+/// solves and writes the results folder atomically, then runs the registered post steps
+/// (engine/study/post_steps.hpp) on it. Throws InputError for bad input (nothing
 /// written); solver failures are reported in the outcome (exit code 3).
 RunOutcome runTask(const LoadedTask& task, const RegistrySet& reg, const RunOptions& opt);
 
