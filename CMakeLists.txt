@@ -86,7 +86,8 @@ if(DYNOPT_WITH_BULLET)
 endif()
 
 # --- command-line tool ------------------------------------------------------------------------
-add_executable(dynopt ${PROJECT_SOURCE_DIR}/app/main.cpp)
+add_executable(dynopt ${PROJECT_SOURCE_DIR}/app/main.cpp
+  ${PROJECT_SOURCE_DIR}/app/report_command.cpp)
 target_link_libraries(dynopt PRIVATE dynopt_all)
 
 if(DYNOPT_BUILD_TESTS)

@@ -32,6 +32,7 @@
 #include "tasks/musculoskeletal/simulate.hpp"
 #include "speech/jaw/speech_metrics.hpp"
 #include "tasks/register/register_all.hpp"
+#include "app/report_command.hpp"
 
 namespace {
 
@@ -54,6 +55,7 @@ const char* const kUsage =
     "  simulate MODEL.yaml forward-simulate a model with given excitations (CVODES)\n"
     "  import-osim IN.osim convert an OpenSim model to a dynopt model file\n"
     "  speech metrics DIR  post-process jaw-cycle results (speech_metrics.json, speech/README.md)\n"
+    "  report DIR          write DIR/report.html: summary, plots, animation (run or sweep folder)\n"
     "\n"
     "options:\n"
     "  -h, --help          help (also after a command: dynopt run --help)\n"
@@ -362,8 +364,13 @@ int main(int argc, char** argv) {
     if (cmd == "run") return cmdRun(rest);
     if (cmd == "check") return cmdCheck(rest);
     if (cmd == "describe") return cmdDescribe(rest);
+    if (cmd == "report") return dynopt::app::reportMain(rest);
     if (cmd == "import-osim") return dynopt::bodies::importOsimMain(argc, argv);
-    if (cmd == "speech") return dynopt::speech::speechMain(rest);
+    if (cmd == "speech") {
+      dynopt::RegistrySet reg;
+      dynopt::registerAll(reg);
+      return dynopt::speech::speechMain(rest, reg);
+    }
     if (cmd == "simulate") {
       installInterruptHandler();
       return dynopt::tasks::simulateMain(rest);
@@ -375,7 +382,7 @@ int main(int argc, char** argv) {
     }
     throw InputError("unknown command '" + cmd + "'" +
                      dynopt::didYouMean(cmd, {"run", "check", "describe", "sweep", "simulate",
-                                              "import-osim", "speech"}) +
+                                              "import-osim", "speech", "report"}) +
                      " (dynopt --help lists the commands)");
   } catch (const dynopt::ConfigError& e) {
     std::cerr << e.what() << "\n";
