@@ -77,10 +77,12 @@ bool reportStale(const fs::path& point) {
 
 }  // namespace
 
-WebAssets findWebAssets() {
+WebAssets findWebAssets() { return findWebAssetsIn(webCandidates()); }
+
+WebAssets findWebAssetsIn(const std::vector<fs::path>& candidates) {
   WebAssets w;
   std::string looked;
-  for (const auto& d : webCandidates()) {
+  for (const auto& d : candidates) {
     std::error_code ec;
     looked += (looked.empty() ? "" : ", ") + d.lexically_normal().string();
     if (!fs::is_regular_file(d / "report.js", ec)) continue;

@@ -14,6 +14,7 @@
 /// the animation, a banner in place of the charts and a warning on stderr.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -32,6 +33,8 @@ struct WebAssets {
 /// Finds and reads the web files (see the file comment). \throws InputError when report.js
 /// or report.css cannot be found
 WebAssets findWebAssets();
+/// The same over the given candidate folders only (tests).
+WebAssets findWebAssetsIn(const std::vector<std::filesystem::path>& candidates);
 
 /// The page for report data (report_data.hpp).
 std::string reportHtml(const nlohmann::ordered_json& data, const WebAssets& web);
