@@ -125,6 +125,12 @@ if(DYNOPT_BUILD_TESTS)
       endif()
     endforeach()
   endforeach()
+  # the HTML reports in headless Chromium (tests/browser; skips, exit 77, without node,
+  # Chromium or web/node_modules); screenshots in build/report_browser/
+  add_test(NAME report_browser
+    COMMAND ${PROJECT_SOURCE_DIR}/tests/browser/report_browser_test.sh $<TARGET_FILE:dynopt>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/report_browser)
+  set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 endif()
 
 if(DYNOPT_BUILD_BENCHMARKS)

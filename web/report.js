@@ -110,6 +110,10 @@
     }
     return Math.ceil(size);
   }
+  /** Tick labels with at most 4 significant digits, no repeats from rounding. */
+  function ticks(u, splits) {
+    return splits.map((v) => (v === null ? '' : Math.abs(v) < 1e-12 ? '0' : fmt(Number(v.toPrecision(4)))));
+  }
   function plotWidth(div) {
     return Math.max(320, Math.floor((div.clientWidth || 560) - 10));
   }
@@ -152,8 +156,12 @@
         const d = add(ms, 'details');
         d.open = true;
         add(d, 'summary', null, file);
-        const box = add(d, 'div', 'scroll');
-        kvTable(box, flatten(m, '', []));
+        const box = add(d, 'div', 'kvgrid');
+        for (const [k, v] of flatten(m, '', [])) {
+          const item = add(box, 'div', 'kvitem');
+          add(item, 'span', 'k', k);
+          add(item, 'span', 'v', fmt(v));
+        }
       }
     }
     if (data.skeleton) renderAnimation(add(app, 'section'));
@@ -188,6 +196,11 @@
       o.value = v;
       if (v === defSpeed) o.selected = true;
     }
+    const followBox = add(controls, 'label');
+    const followChk = add(followBox, 'input');
+    followChk.type = 'checkbox';
+    followChk.id = 'follow';
+    followBox.appendChild(document.createTextNode(' follow'));
     const muscleBox = add(controls, 'label');
     const muscleChk = add(muscleBox, 'input');
     muscleChk.type = 'checkbox';
@@ -277,8 +290,21 @@
       }
       const W = v.canvas.width, H = v.canvas.height, m = 30;
       const w = Math.max(x1 - x0, 1e-3), h = Math.max(y1 - y0, 1e-3);
+      // following the mass centre: the scale of the widest single frame
+      let wf = 1e-3;
+      for (let k = 0; k < n; k += stride) {
+        const f = sk.frames[k];
+        let a = Infinity, b = -Infinity;
+        for (let i = 0; i < np; ++i) {
+          const X = pr(f[3 * i], f[3 * i + 1], f[3 * i + 2])[0];
+          a = Math.min(a, X); b = Math.max(b, X);
+        }
+        wf = Math.max(wf, 1.4 * (b - a));
+      }
       v.scale = Math.min((W - 2 * m) / w, (H - 2 * m) / h);
-      v.cx = (x0 + x1) / 2;
+      v.followScale = Math.min((W - 2 * m) / wf, (H - 2 * m) / h);
+      v.wide = w > 2 * wf;  // travels more than a body width: follow by default
+      v.cx0 = (x0 + x1) / 2;
       v.cy = (y0 + y1) / 2;
       v.pr = pr;
     }
@@ -300,11 +326,19 @@
     function draw(v, st) {
       const ctx = v.canvas.getContext('2d');
       const W = v.canvas.width, H = v.canvas.height;
+      const follow = followChk.checked && sk.contacts.length > 0;
+      const scale = follow ? v.followScale : v.scale;
+      if (follow) {
+        const ca = sk.com[st.a], cb = sk.com[st.b];
+        v.cx = v.pr(lerp(ca[0], cb[0], st.f), lerp(ca[1], cb[1], st.f), lerp(ca[2], cb[2], st.f))[0];
+      } else {
+        v.cx = v.cx0;
+      }
       ctx.fillStyle = '#fcfcfd';
       ctx.fillRect(0, 0, W, H);
       const S = (x, y, z) => {
         const [X, Y] = v.pr(x, y, z);
-        return [W / 2 + v.scale * (X - v.cx), H / 2 - v.scale * (Y - v.cy)];
+        return [W / 2 + scale * (X - v.cx), H / 2 - scale * (Y - v.cy)];
       };
       const P = st.P;
       const at = (i) => S(P[3 * i], P[3 * i + 1], P[3 * i + 2]);
@@ -387,7 +421,7 @@
       for (const c of sk.contacts) {
         const A = at(c.point);
         ctx.beginPath();
-        ctx.arc(A[0], A[1], Math.max(2.5, c.radius * v.scale), 0, 2 * Math.PI);
+        ctx.arc(A[0], A[1], Math.max(2.5, c.radius * scale), 0, 2 * Math.PI);
         ctx.fill();
         ctx.stroke();
       }
@@ -474,6 +508,9 @@
       requestAnimationFrame(step);
     }
     views.forEach(fit);
+    followChk.checked = sk.contacts.length > 0 && views[0].wide;
+    followChk.onchange = () => update();
+    if (!sk.contacts.length) followBox.style.display = 'none';
     update();
     requestAnimationFrame(step);
   }
@@ -536,8 +573,8 @@
       values.push(s.data);
     });
     const axes = [
-      { label: 'time (s)', size: axisSize },
-      { label: spec.ylabel || spec.title + ' (' + spec.unit + ')', size: axisSize, labelSize: 20 },
+      { label: 'time (s)', size: axisSize, values: ticks },
+      { label: spec.ylabel || spec.title + ' (' + spec.unit + ')', size: axisSize, labelSize: 20, values: ticks },
     ];
     const scales = { x: { time: false } };
     if (spec.range) scales.y = { range: (u, lo, hi) => [Math.min(spec.range[0], lo), Math.max(spec.range[1], hi)] };
@@ -551,7 +588,7 @@
       const BW = spec.body_weight_N;
       scales.y = { range: () => [lo, hi] };
       scales.bw = { range: () => [lo / BW, hi / BW] };
-      axes.push({ scale: 'bw', side: 1, label: 'force (body weights, BW = ' + fmt(BW) + ' N)', size: axisSize, labelSize: 20, grid: { show: false } });
+      axes.push({ scale: 'bw', side: 1, label: 'force (body weights, BW = ' + fmt(BW) + ' N)', size: axisSize, labelSize: 20, grid: { show: false }, values: ticks });
       const y = spec.series.find((s) => s.name === 'y') || spec.series[0];
       series.push({ label: y.name + ' in BW', scale: 'bw', stroke: 'rgba(0,0,0,0)', width: 0, points: { show: false }, value: (u, v) => fmt(v) + ' BW' });
       values.push(y.data.map((v) => (v === null ? null : v / BW)));
@@ -596,7 +633,7 @@
       width: plotWidth(div), height: Math.max(250, 13 * m + 70),
       series: [{ label: 'time', value: (u, v) => (v === null ? '–' : fmt(v) + ' s') },
         { label: 'excitation (-), viridis: 0 dark, 1 yellow', stroke: 'rgba(0,0,0,0)', points: { show: false } }],
-      axes: [{ label: 'time (s)', size: axisSize },
+      axes: [{ label: 'time (s)', size: axisSize, values: ticks },
         { label: 'muscle', size: axisSize, labelSize: 20, grid: { show: false }, font: '10px sans-serif',
           splits: () => names.map((_, i) => rowOf(i)), values: () => names }],
       scales: { x: { time: false }, y: { range: () => [0, m] } },
@@ -651,7 +688,10 @@
       '; circles mark each line\u2019s minimum; click a point to open its run report.');
     if (hasCharts) {
       const grid = add(sec, 'div', 'plots');
-      for (const col of data.columns) {
+      // the task's metrics first, then the solver's numbers
+      const rank = (c) => (c === 'objective' ? 1 : ['iterations', 'wall_seconds'].includes(c) ? 2 : 0);
+      const cols = data.columns.slice().sort((a, b) => rank(a) - rank(b));
+      for (const col of cols) {
         if (col === 'converged') continue;
         if (!pts.some((p) => typeof p[col] === 'number')) continue;
         const div = add(grid, 'div', 'plot');
@@ -722,7 +762,8 @@
     };
     const u = new uPlot({
       width: plotWidth(div), height: 260, series: series,
-      axes: [{ label: first.label, size: axisSize }, { label: col + ' (' + unitOf(col) + ')', size: axisSize, labelSize: 20 }],
+      axes: [{ label: first.label, size: axisSize, values: ticks },
+        { label: col.replace(/^[^:]*:/, '') + ' (' + unitOf(col) + ')', size: axisSize, labelSize: 20, values: ticks }],
       scales: { x: { time: false } },
       cursor: { drag: { x: true, y: false } },
       hooks: { draw: [minima] },

@@ -255,7 +255,7 @@ void musculoskeletalPlots(const MusculoskeletalRun& m, ordered_json& j) {
   ordered_json bodies = ordered_json::array();
   for (size_t b = 0; b < bn.size(); ++b) bodies.push_back({{"name", bn[b]}, {"parent", bp[b]}});
   sk["bodies"] = bodies;
-  static const char* kinds[] = {"joint", "child_joint", "tip", "marker", "contact", "path"};
+  static const char* kinds[] = {"joint", "tip", "marker", "contact", "path"};
   ordered_json pb = ordered_json::array(), pk = ordered_json::array();
   for (const auto& p : kin.points()) {
     pb.push_back(p.body);

@@ -24,19 +24,15 @@ ReportKinematics::ReportKinematics(const MusculoskeletalSetup& setup) : skel_(se
     points_.push_back({body, loc, kind, name, -1, -1});
     return static_cast<int>(points_.size()) - 1;
   };
-  // joint centres and child joints, segments between them
+  // joint centres, segments from each body's to its children's
   std::vector<int> jc(nb);
   std::vector<int> children(nb, 0);
   for (int b = 0; b < nb; ++b) {
     jc[b] = add(b, skel_.body(b).joint.child_frame.translation, PointKind::JointCentre);
     if (skel_.body(b).parent >= 0) ++children[skel_.body(b).parent];
   }
-  for (int c = 0; c < nb; ++c) {
-    const int b = skel_.body(c).parent;
-    if (b < 0) continue;
-    const int p = add(b, skel_.body(c).X_PF.translation, PointKind::ChildJoint);
-    segments_.emplace_back(jc[b], p);
-  }
+  for (int c = 0; c < nb; ++c)
+    if (skel_.body(c).parent >= 0) segments_.emplace_back(jc[skel_.body(c).parent], jc[c]);
   // markers
   std::vector<int> marker_count(nb, 0);
   for (const auto& mk : model.markers) {

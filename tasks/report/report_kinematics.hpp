@@ -16,10 +16,11 @@
 /// check against the plant outputs.
 ///
 /// Body drawing: a body's *joint centre* is the origin of its joint's child frame M (fixed in
-/// the body); its *child joints* are the origins of its children's parent frames F (fixed in
-/// it). Segments join the joint centre to each child joint; a body without children gets a
-/// segment to its *tip*: its markers if it has any, else the point mirrored from the joint
-/// centre through the mass centre (jc + 2 (c - jc)), when the mass centre is off the joint.
+/// the body). Segments join each body's joint centre to its children's (the thigh from the hip
+/// to the knee centre, which may translate along the femur with the knee angle); a body without
+/// children gets a segment to its *tip*: its markers if it has any, else the point mirrored
+/// from the joint centre through the mass centre (jc + 2 (c - jc)), when the mass centre is off
+/// the joint.
 #include <string>
 #include <vector>
 
@@ -33,7 +34,7 @@ namespace dynopt::tasks {
 
 class ReportKinematics {
  public:
-  enum class PointKind { JointCentre, ChildJoint, Tip, Marker, Contact, PathPoint };
+  enum class PointKind { JointCentre, Tip, Marker, Contact, PathPoint };
   struct Point {
     int body = -1;             ///< body index (skeleton order)
     Eigen::Vector3d location;  ///< m, body frame (PathPoint: see `muscle`, `path_index`)
@@ -68,7 +69,8 @@ class ReportKinematics {
   explicit ReportKinematics(const MusculoskeletalSetup& setup);
 
   const std::vector<Point>& points() const { return points_; }
-  /// Segments as pairs of point indices (fixed in the same body).
+  /// Segments as pairs of point indices (joint centres of a parent and a child, or a body's
+  /// joint centre and one of its tips or markers).
   const std::vector<std::pair<int, int>>& segments() const { return segments_; }
   const std::vector<Contact>& contacts() const { return contacts_; }
   const std::vector<Muscle>& muscles() const { return muscles_; }

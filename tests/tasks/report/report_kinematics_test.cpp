@@ -104,7 +104,7 @@ TEST(ReportKinematics, ContactForcesPerGroupEqualThePlantsGrfOutputs) {
   }
 }
 
-TEST(ReportKinematics, ContactCentresAreTheModelsSpheresAndSegmentsAreRigid) {
+TEST(ReportKinematics, ContactCentresAreTheModelsSpheresAndSegmentsJoinTheJointCentres) {
   const auto& s = setupOf("planar_10dof_18mus.yaml");
   const ReportKinematics kin(s);
   const Pushed a = pushedIntoGround(s, 0.0, 3), b = pushedIntoGround(s, 0.0, 4);
@@ -126,12 +126,34 @@ TEST(ReportKinematics, ContactCentresAreTheModelsSpheresAndSegmentsAreRigid) {
   double low = 1e9;
   for (const auto& c : kin.contacts()) low = std::min(low, Pa.points[c.point].y() - c.radius);
   EXPECT_NEAR(low, kin.groundHeight(), 1e-12);
-  // segments join points fixed in one body: same length in every pose, and they exist
-  EXPECT_GE(kin.segments().size(), static_cast<size_t>(s.skeleton.numBodies() - 1));
+  // a segment joins every body to its parent (joint centre to joint centre), plus the tips
+  using K = ReportKinematics::PointKind;
+  int links = 0;
   for (const auto& [i, j] : kin.segments()) {
-    EXPECT_EQ(kin.points()[i].body, kin.points()[j].body);
-    EXPECT_NEAR((Pa.points[i] - Pa.points[j]).norm(), (Pb.points[i] - Pb.points[j]).norm(), 1e-12);
+    const auto &a = kin.points()[i], &b = kin.points()[j];
+    EXPECT_EQ(a.kind, K::JointCentre);
+    if (b.kind == K::JointCentre) {
+      EXPECT_EQ(s.skeleton.body(b.body).parent, a.body);
+      ++links;
+    } else {
+      // a tip or marker is fixed in the same body: the segment is rigid
+      EXPECT_EQ(a.body, b.body);
+      EXPECT_NEAR((Pa.points[i] - Pa.points[j]).norm(), (Pb.points[i] - Pb.points[j]).norm(),
+                  1e-12);
+    }
   }
+  int non_root = 0;
+  for (int b = 0; b < s.skeleton.numBodies(); ++b) non_root += s.skeleton.body(b).parent >= 0;
+  EXPECT_EQ(links, non_root);
+  // the thigh segment runs from the hip to the knee centre
+  const int femur = s.skeleton.bodyIndex("femur_r"), tibia = s.skeleton.bodyIndex("tibia_r");
+  bool thigh = false;
+  for (const auto& [i, j] : kin.segments())
+    if (kin.points()[i].body == femur && kin.points()[j].body == tibia) {
+      thigh = true;
+      EXPECT_GT((Pb.points[i] - Pb.points[j]).norm(), 0.3);  // a thigh is ~0.4 m long
+    }
+  EXPECT_TRUE(thigh);
   // the mass centre is the skeleton's
   EXPECT_LT((Pb.com - bodies::centerOfMassPosition<double>(s.skeleton, ws)).norm(), 1e-12);
 }
