@@ -23,6 +23,8 @@
 #include "engine/core/error.hpp"
 #include "engine/core/names.hpp"
 #include "engine/core/timer.hpp"
+#include "engine/io/atomic_file.hpp"
+#include "engine/io/svg_plot.hpp"
 
 #ifdef DYNOPT_WITH_MPI
 #include <mpi.h>
@@ -529,81 +531,6 @@ std::string csvEscape(const std::string& s) {
   return o + "\"";
 }
 
-std::string fmt(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
-
-/// Minimal SVG line plot.
-void writeSvg(const std::string& path, const std::string& title, const std::string& xlabel,
-              const std::string& ylabel,
-              const std::vector<std::pair<std::string, std::vector<std::pair<double, double>>>>& lines,
-              bool mark_min) {
-  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-  for (const auto& [n, pts] : lines)
-    for (const auto& [x, y] : pts) {
-      if (!std::isfinite(x) || !std::isfinite(y)) continue;
-      x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
-    }
-  if (x0 > x1) {
-    x0 = 0, x1 = 1, y0 = 0, y1 = 1;
-  }
-  if (x1 == x0) x1 = x0 + 1;
-  if (y1 == y0) y1 = y0 + 1;
-  const double pad = 0.05 * (y1 - y0);
-  y0 -= pad, y1 += pad;
-  const double W = 720, H = 460, L = 80, R = 170, T = 40, B = 60;
-  auto X = [&](double x) { return L + (x - x0) / (x1 - x0) * (W - L - R); };
-  auto Y = [&](double y) { return H - B - (y - y0) / (y1 - y0) * (H - T - B); };
-  const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
-  std::ostringstream s;
-  s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H
-    << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' fill='white'/>\n";
-  s << "<text x='" << W / 2 << "' y='22' text-anchor='middle' font-size='15'>" << title << "</text>\n";
-  s << "<line x1='" << L << "' y1='" << H - B << "' x2='" << W - R << "' y2='" << H - B
-    << "' stroke='black'/>\n<line x1='" << L << "' y1='" << T << "' x2='" << L << "' y2='"
-    << H - B << "' stroke='black'/>\n";
-  for (int k = 0; k <= 5; ++k) {
-    const double xv = x0 + k * (x1 - x0) / 5, yv = y0 + k * (y1 - y0) / 5;
-    s << "<text x='" << X(xv) << "' y='" << H - B + 16 << "' text-anchor='middle'>" << fmt(xv)
-      << "</text>\n<text x='" << L - 6 << "' y='" << Y(yv) + 4 << "' text-anchor='end'>"
-      << fmt(yv) << "</text>\n<line x1='" << L << "' y1='" << Y(yv) << "' x2='" << W - R
-      << "' y2='" << Y(yv) << "' stroke='#ddd'/>\n";
-  }
-  s << "<text x='" << (L + W - R) / 2 << "' y='" << H - 18 << "' text-anchor='middle'>" << xlabel
-    << "</text>\n<text transform='translate(18," << (T + H - B) / 2
-    << ") rotate(-90)' text-anchor='middle'>" << ylabel << "</text>\n";
-  for (size_t li = 0; li < lines.size(); ++li) {
-    const auto& [name, pts] = lines[li];
-    const char* col = colours[li % 6];
-    std::string d;
-    int best = -1;
-    for (size_t k = 0; k < pts.size(); ++k) {
-      if (!std::isfinite(pts[k].second)) continue;
-      d += (d.empty() ? "M" : " L") + fmt(X(pts[k].first)) + "," + fmt(Y(pts[k].second));
-      if (best < 0 || pts[k].second < pts[best].second) best = static_cast<int>(k);
-      s << "<circle cx='" << X(pts[k].first) << "' cy='" << Y(pts[k].second)
-        << "' r='2.5' fill='" << col << "'/>\n";
-    }
-    if (!d.empty()) s << "<path d='" << d << "' fill='none' stroke='" << col << "' stroke-width='2'/>\n";
-    if (mark_min && best >= 0) {
-      s << "<circle cx='" << X(pts[best].first) << "' cy='" << Y(pts[best].second)
-        << "' r='7' fill='none' stroke='" << col << "' stroke-width='2'/>\n<text x='"
-        << X(pts[best].first) << "' y='" << Y(pts[best].second) - 10
-        << "' text-anchor='middle' fill='" << col << "'>min at " << fmt(pts[best].first)
-        << "</text>\n";
-    }
-    s << "<line x1='" << W - R + 12 << "' y1='" << T + 18 * li + 10 << "' x2='" << W - R + 32
-      << "' y2='" << T + 18 * li + 10 << "' stroke='" << col << "' stroke-width='2'/>\n<text x='"
-      << W - R + 36 << "' y='" << T + 18 * li + 14 << "'>" << name << "</text>\n";
-  }
-  s << "</svg>\n";
-  const std::string tmp = path + ".tmp";
-  std::ofstream(tmp) << s.str();
-  fs::rename(tmp, path);
-}
-
 }  // namespace
 
 void writeSweepTable(const SweepConfig& cfg) {
@@ -685,8 +612,13 @@ void writeSweepTable(const SweepConfig& cfg) {
     std::string fname = plot.y;
     std::replace(fname.begin(), fname.end(), '.', '_');
     std::replace(fname.begin(), fname.end(), ':', '-');
-    writeSvg((out / (fname + ".svg")).string(), plot.label, cfg.axes[0].label, plot.label, lines,
-             plot.mark_min);
+    SvgPlot svg;
+    svg.title = plot.label;
+    svg.xlabel = cfg.axes[0].label;
+    svg.ylabel = plot.label;
+    svg.mark_min = plot.mark_min;
+    for (auto& [name, pts] : lines) svg.series.push_back({name, std::move(pts)});
+    writeFileAtomically(out / (fname + ".svg"), renderSvgPlot(svg));
   }
 }
 

@@ -3,6 +3,7 @@
 # their reports and checks them in headless Chromium (report_browser_test.mjs). Skips (exit 77,
 # CTest SKIP_RETURN_CODE) with a message when node, Chromium or web/node_modules is missing;
 # scripts/setup.sh installs all three.
+# With DYNOPT_UPDATE_DOCS=1 the README picture docs/report.png is replaced by the new one.
 # usage: report_browser_test.sh DYNOPT SOURCE_DIR OUT_DIR
 set -euo pipefail
 dynopt=$1 src=$2 out=$3
@@ -23,3 +24,7 @@ cd "$out"
 "$dynopt" report sweep 2>> sweep.log
 node "$src/tests/browser/report_browser_test.mjs" "$src/web" "$out"
 echo "screenshots: $out/jaw_t0.png $out/jaw_t1.png $out/sweep.png $out/readme_report.png"
+if [ "${DYNOPT_UPDATE_DOCS:-0}" = 1 ]; then
+  cp "$out/readme_report.png" "$src/docs/report.png"
+  echo "updated $src/docs/report.png"
+fi
