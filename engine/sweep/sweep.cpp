@@ -146,7 +146,8 @@ SweepConfig loadSweepConfig(const std::string& path, const std::vector<std::stri
     throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ":" +
                      std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
   }
-  checkKeys(path, root, "", {"task", "output", "jobs", "axes", "set", "metrics", "plots", "post"});
+  checkKeys(path, root, "",
+            {"task", "output", "jobs", "axes", "set", "metrics", "plots", "post", "report"});
   if (!root["task"]) throw InputError(path + ": task: missing (the task file to sweep)");
   const fs::path base = fs::path(path).parent_path();
   cfg.task = scalar(path, root["task"], "task");
@@ -233,6 +234,13 @@ SweepConfig loadSweepConfig(const std::string& path, const std::vector<std::stri
       cfg.plots.push_back(sp);
     }
   }
+  if (root["report"]) {
+    try {
+      cfg.report = root["report"].as<bool>();
+    } catch (...) {
+      throw InputError(where(path, root["report"], "report") + "expected true or false");
+    }
+  }
   if (root["post"]) {
     const YAML::Node po = root["post"];
     checkKeys(path, po, "post", {"command", "creates"});
@@ -260,7 +268,7 @@ std::vector<std::vector<SweepPoint>> sweepChains(const SweepConfig& cfg) {
     SweepPoint p;
     p.index = rest;
     p.index[0] = i;
-    p.dir = (fs::path(cfg.output) / pointName(cfg, p.index)).string();
+    p.dir = (fs::path(cfg.output) / "points" / pointName(cfg, p.index)).string();
     return p;
   };
   while (true) {
@@ -329,6 +337,8 @@ pid_t launchPoint(const SweepConfig& cfg, const SweepPoint& p, const std::string
     args.push_back("--set=problem.guess.file=\"\"");
     args.push_back("--set=problem.guess.result=" + warm);
   }
+  // the sweep's report writes the points' reports at the end, after their post-processing
+  if (cfg.report) args.push_back("--set=output.report=false");
   return spawn(std::move(args), p.dir + ".log");
 }
 
@@ -622,10 +632,54 @@ void writeSweepTable(const SweepConfig& cfg) {
   }
 }
 
+namespace {
+
+/// Sweep folders written before points/ existed: their point folders (and logs) are moved
+/// into points/ so that a rerun resumes them.
+void movePointsIntoPointsFolder(const SweepConfig& cfg,
+                                const std::vector<std::vector<SweepPoint>>& chains) {
+  int moved = 0;
+  for (const auto& ch : chains)
+    for (const auto& p : ch) {
+      const fs::path now(p.dir), old = fs::path(cfg.output) / now.filename();
+      std::error_code ec;
+      if (!fs::is_directory(old, ec) || fs::exists(now, ec)) continue;
+      fs::rename(old, now, ec);
+      if (ec) continue;
+      ++moved;
+      for (const char* ext : {".log", ".post.log"})
+        if (fs::exists(old.string() + ext, ec)) fs::rename(old.string() + ext, now.string() + ext, ec);
+    }
+  if (moved)
+    std::fprintf(stderr, "sweep: moved %d point folder(s) of an earlier sweep into %s/points\n",
+                 moved, cfg.output.c_str());
+}
+
+/// `{dynopt} report OUTPUT` (the sweep's report.html and the points' reports); a failure is
+/// reported and leaves the table alone.
+void writeReport(const SweepConfig& cfg, const std::string& exe) {
+  const std::string log = (fs::path(cfg.output) / "report.log").string();
+  const pid_t pid = spawn({exe, "report", cfg.output}, log);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+    std::fprintf(stderr, "sweep: report written to %s/report.html\n", cfg.output.c_str());
+    std::error_code ec;
+    fs::remove(log, ec);
+  } else {
+    std::fprintf(stderr, "sweep: the report failed (see %s); the table is complete\n",
+                 log.c_str());
+  }
+}
+
+}  // namespace
+
 int runSweep(const SweepConfig& cfg, const std::string& exe, bool) {
   preflight(cfg, exe);  // before anything is written
-  fs::create_directories(cfg.output);
+  fs::create_directories(fs::path(cfg.output) / "points");
   auto chains = sweepChains(cfg);
+  movePointsIntoPointsFolder(cfg, chains);
   signal(SIGINT, onSigint);
   signal(SIGTERM, onSigint);
   int jobs = cfg.jobs > 0 ? cfg.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -687,6 +741,7 @@ int runSweep(const SweepConfig& cfg, const std::string& exe, bool) {
   if (rank == 0) {
     writeSweepTable(cfg);
     std::fprintf(stderr, "sweep: table written to %s/table.csv\n", cfg.output.c_str());
+    if (cfg.report && !g_interrupted) writeReport(cfg, exe);
   }
   if (g_interrupted) return 3;
   return total_nc > 0 ? 3 : 0;

@@ -12,9 +12,11 @@
 /// c with c mod K = r and rank 0 gathers the table. Every point is an ordinary `dynopt run`
 /// with its own atomic result folder, so an interrupted sweep keeps its finished points and a
 /// rerun skips them (a point is finished when its folder has a summary.json, converged or not).
-/// Outputs in the sweep folder: `table.csv`, `table.json` and one SVG plot per requested metric
+/// Outputs in the sweep folder: `table.csv`, `table.json`, one SVG plot per requested metric
 /// (metric against the chain axis, one line per combination of the other axes, the minimum of
-/// each line marked).
+/// each line marked), `report.html` (unless `report: false`; `dynopt report DIR`) and the
+/// points' result folders with their logs under `points/` (a sweep folder of the earlier
+/// layout, points beside the table, is moved into it on the next run).
 ///
 /// **Post-processing and metric files.** An optional `post` command runs in each point once its
 /// run has finished (before the chain moves on), e.g. `post: {command: ["{dynopt}", "speech",
@@ -65,6 +67,9 @@ struct SweepConfig {
   std::vector<std::string> metrics;  ///< extra summary.json paths (or FILE:path) per point
   std::vector<SweepPlot> plots;
   SweepPost post;                    ///< optional per-point post-processing
+  /// Write report.html (`dynopt report`: the table's metrics against the first axis, each
+  /// point linked to its own report.html, written then, after the post-processing).
+  bool report = true;
 };
 
 /// Reads a sweep file strictly (unknown keys, wrong types, empty axes -> InputError with

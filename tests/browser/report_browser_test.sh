@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# CTest `report_browser`: makes a jaw-cycle run and a small sweep with the built dynopt, writes
-# their reports and checks them in headless Chromium (report_browser_test.mjs). Skips (exit 77,
+# CTest `report_browser`: makes a jaw-cycle run and a small sweep with the built dynopt (both
+# write their reports) and checks the reports in headless Chromium (report_browser_test.mjs). Skips (exit 77,
 # CTest SKIP_RETURN_CODE) with a message when node, Chromium or web/node_modules is missing;
 # scripts/setup.sh installs all three.
 # With DYNOPT_UPDATE_DOCS=1 the README picture docs/report.png is replaced by the new one.
@@ -21,7 +21,7 @@ cd "$out"
 "$dynopt" report jaw 2>> jaw.log   # again, now with speech_metrics.json
 "$dynopt" sweep "$src/tests/browser/jaw_sweep_small.yaml" -o sweep > sweep.log 2>&1 ||
   { cat sweep.log; exit 1; }
-"$dynopt" report sweep 2>> sweep.log
+[ -f sweep/report.html ] || { echo "the sweep wrote no report.html"; cat sweep.log; exit 1; }
 node "$src/tests/browser/report_browser_test.mjs" "$src/web" "$out"
 echo "screenshots: $out/jaw_t0.png $out/jaw_t1.png $out/sweep.png $out/readme_report.png"
 if [ "${DYNOPT_UPDATE_DOCS:-0}" = 1 ]; then

@@ -649,3 +649,61 @@ TEST(Cli, InterruptStopsAfterTheCurrentIterationAndWrites) {
 }
 
 }  // namespace
+
+TEST(Cli, SweepPointsLiveUnderPointsAndTheSweepWritesItsReport) {
+  Sandbox box;
+  box.write("di.yaml", kBase);
+  box.write("s.yaml",
+            "task: di.yaml\noutput: out\naxes:\n  - {key: problem.time.final, values: [1, 2]}\n");
+  const Result r = box.run("sweep s.yaml");
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::set<std::string> top;
+  for (const auto& e : fs::directory_iterator(box.dir() / "out")) top.insert(e.path().filename());
+  EXPECT_EQ(top, (std::set<std::string>{"points", "report.html", "table.csv", "table.json"}));
+  for (const char* p : {"point_0-1", "point_1-2"}) {
+    EXPECT_TRUE(fs::exists(box.dir() / "out" / "points" / p / "summary.json")) << p;
+    EXPECT_TRUE(fs::exists(box.dir() / "out" / "points" / (std::string(p) + ".log"))) << p;
+  }
+  EXPECT_NE(r.err.find("sweep: report written to out/report.html"), std::string::npos) << r.err;
+  const std::string rep = slurp(box.dir() / "out" / "report.html");
+  EXPECT_NE(rep.find("\"report\":\"points/point_0-1/report.html\""), std::string::npos);
+  // a sweep folder of the earlier layout (points beside the table) resumes: moved into points/
+  fs::rename(box.dir() / "out" / "points" / "point_0-1", box.dir() / "out" / "point_0-1");
+  fs::rename(box.dir() / "out" / "points" / "point_0-1.log", box.dir() / "out" / "point_0-1.log");
+  const Result again = box.run("sweep s.yaml");
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_NE(again.err.find("moved 1 point folder(s) of an earlier sweep into out/points"),
+            std::string::npos)
+      << again.err;
+  EXPECT_NE(again.err.find("2 of 2 points already finished"), std::string::npos) << again.err;
+  EXPECT_TRUE(fs::exists(box.dir() / "out" / "points" / "point_0-1.log"));
+  EXPECT_FALSE(fs::exists(box.dir() / "out" / "point_0-1"));
+  // report: false skips the report
+  box.write("n.yaml", "task: di.yaml\noutput: n\nreport: false\naxes:\n"
+                      "  - {key: problem.time.final, values: [1]}\n");
+  ASSERT_EQ(box.run("sweep n.yaml").code, 0);
+  EXPECT_FALSE(fs::exists(box.dir() / "n" / "report.html"));
+}
+
+TEST(Cli, ReportCommand) {
+  Sandbox box;
+  box.write("di.yaml", kBase);
+  ASSERT_EQ(box.run("run di.yaml -o r").code, 0);
+  EXPECT_FALSE(fs::exists(box.dir() / "r" / "report.html"));  // not a musculoskeletal plant
+  const Result ok = box.run("report r -o page.html");
+  EXPECT_EQ(ok.code, 0) << ok.err;
+  EXPECT_NE(ok.err.find("report written to page.html"), std::string::npos) << ok.err;
+  EXPECT_NE(slurp(box.dir() / "page.html").find("<!DOCTYPE html>"), std::string::npos);
+  EXPECT_EQ(box.run("report --help").code, 0);
+  for (const std::string& bad : {"report", "report nothing", "report r --bogus", "report r -o r",
+                                 "report r r"}) {
+    const Result e = box.run(bad);
+    EXPECT_EQ(e.code, 2) << bad << ": " << e.err;
+    EXPECT_NE(e.err.find("dynopt: error: "), std::string::npos) << bad << ": " << e.err;
+  }
+  // a folder that is no run: the missing file is named
+  box.write("empty/x.txt", "");
+  const Result none = box.run("report empty");
+  EXPECT_EQ(none.code, 2);
+  EXPECT_NE(none.err.find("no config.resolved.yaml"), std::string::npos) << none.err;
+}

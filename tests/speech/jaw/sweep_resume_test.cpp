@@ -41,8 +41,9 @@ pid_t startSweep(const fs::path& file, const fs::path& out, const fs::path& err)
   return pid;
 }
 
-std::vector<fs::path> finishedPoints(const fs::path& out) {
+std::vector<fs::path> finishedPoints(const fs::path& sweep) {
   std::vector<fs::path> v;
+  const fs::path out = sweep / "points";
   if (!fs::exists(out)) return v;
   for (const auto& e : fs::directory_iterator(out))
     if (e.is_directory() && e.path().filename().string().rfind("point_", 0) == 0 &&
