@@ -87,7 +87,7 @@ endif()
 
 # --- command-line tool ------------------------------------------------------------------------
 add_executable(dynopt ${PROJECT_SOURCE_DIR}/app/main.cpp
-  ${PROJECT_SOURCE_DIR}/app/report_command.cpp)
+  ${PROJECT_SOURCE_DIR}/app/report_command.cpp ${PROJECT_SOURCE_DIR}/app/model_command.cpp)
 target_link_libraries(dynopt PRIVATE dynopt_all)
 
 if(DYNOPT_BUILD_TESTS)

@@ -32,6 +32,7 @@
 #include "tasks/musculoskeletal/simulate.hpp"
 #include "speech/jaw/speech_metrics.hpp"
 #include "tasks/register/register_all.hpp"
+#include "app/model_command.hpp"
 #include "app/report_command.hpp"
 
 namespace {
@@ -54,6 +55,7 @@ const char* const kUsage =
     "  sweep SWEEP.yaml    solve a task over a grid of --set values in parallel processes\n"
     "  simulate MODEL.yaml forward-simulate a model with given excitations (CVODES)\n"
     "  import-osim IN.osim convert an OpenSim model to a dynopt model file\n"
+    "  model fit-paths M   fit a model file's stale path surrogates and store them in it\n"
     "  speech metrics DIR  post-process jaw-cycle results (speech_metrics.json, speech/README.md)\n"
     "  report DIR          write DIR/report.html: summary, plots, animation (run or sweep folder)\n"
     "\n"
@@ -365,6 +367,7 @@ int main(int argc, char** argv) {
     if (cmd == "check") return cmdCheck(rest);
     if (cmd == "describe") return cmdDescribe(rest);
     if (cmd == "report") return dynopt::app::reportMain(rest);
+    if (cmd == "model") return dynopt::app::modelMain(rest);
     if (cmd == "import-osim") return dynopt::bodies::importOsimMain(argc, argv);
     if (cmd == "speech") {
       dynopt::RegistrySet reg;
@@ -382,7 +385,7 @@ int main(int argc, char** argv) {
     }
     throw InputError("unknown command '" + cmd + "'" +
                      dynopt::didYouMean(cmd, {"run", "check", "describe", "sweep", "simulate",
-                                              "import-osim", "speech", "report"}) +
+                                              "import-osim", "speech", "report", "model"}) +
                      " (dynopt --help lists the commands)");
   } catch (const dynopt::ConfigError& e) {
     std::cerr << e.what() << "\n";

@@ -55,13 +55,9 @@ nlohmann::ordered_json computeSpeechMetrics(const std::filesystem::path& dir,
 nlohmann::ordered_json writeSpeechMetrics(const std::filesystem::path& dir,
                                           const RegistrySet& reg);
 
-/// Fits the path surrogates of a hand-written model file and appends them as a generated
-/// `path_surrogates` section (replacing an earlier generated one; the rest of the file, with
-/// its comments, is kept), so that loading reuses them instead of refitting.
-void cachePathSurrogates(const std::filesystem::path& model_file);
-
 /// `dynopt speech ...` (argv after "speech"): `metrics DIR...` writes the files of each folder
-/// and prints one line per folder; `cache-paths MODEL.yaml` runs cachePathSurrogates. Returns
+/// and prints one line per folder; `cache-paths MODEL.yaml` is the earlier name of
+/// `dynopt model fit-paths` (tasks/musculoskeletal/fit_paths.hpp). Returns
 /// the exit code (0, or 2 for bad input).
 int speechMain(const std::vector<std::string>& args, const RegistrySet& reg);
 

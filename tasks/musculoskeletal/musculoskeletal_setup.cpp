@@ -33,7 +33,8 @@ MusculoskeletalSetup loadMusculoskeletalSetup(const std::string& model_file,
     std::snprintf(buf, sizeof buf, "%.1f", fit.seconds);
     std::cerr << "dynopt: note: " << model_file << ": fitted " << fit.fitted
               << " missing or stale path surrogates in " << buf
-              << " s (they are not stored in the file; rerun dynopt import-osim to cache them)\n";
+              << " s (they are not stored in the file; `dynopt model fit-paths " << model_file
+              << "` stores them)\n";
   }
   MusculoskeletalSetup s = makeMusculoskeletalSetup(std::move(model), options);
   s.fit = fit;
