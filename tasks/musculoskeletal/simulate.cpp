@@ -269,7 +269,9 @@ const char* simulateUsage() {
          "row (columns q/<coordinate>, v/..., a/<muscle>, ft/...).\n"
          "\n"
          "  --duration T       simulated time, s\n"
-         "  --on-ground        lower the default pose until the contacts carry the body weight\n"
+         "  --on-ground        move the starting pose (the default, or --initial's) along its\n"
+         "                     vertical coordinate (e.g. pelvis_ty) until the contacts carry\n"
+         "                     the body weight, and say how far it moved\n"
          "  --step DT          output interval, s (default 0.005)\n"
          "  --rtol, --atol     CVODES tolerances (default 1e-6, 1e-8 in state units)\n"
          "  -o, --output DIR   results folder (default results/simulate_<model file name>)\n"
@@ -375,15 +377,29 @@ int simulateMain(const std::vector<std::string>& a) {
       std::cerr << "dynopt: note: " << controls_file << ": ignored " << ignored.size()
                 << " column(s) that name no muscle: " << listSome(ignored) << "\n";
   }
-  Eigen::VectorXd q0 = setup.skeleton.defaultCoordinates();
-  if (on_ground) q0 = lowerToCarryWeight(setup, q0);
-  Eigen::VectorXd x0 = restingState(setup, q0, u.values.row(0).transpose());
+  Eigen::VectorXd x0 =
+      restingState(setup, setup.skeleton.defaultCoordinates(), u.values.row(0).transpose());
   if (!initial_file.empty()) {
     std::vector<std::string> ignored;
     x0 = initialStateFromTable(setup, readTable(initial_file), initial_file, x0, &ignored);
     if (!ignored.empty())
       std::cerr << "dynopt: note: " << initial_file << ": ignored " << ignored.size()
                 << " column(s) that name no state: " << listSome(ignored) << "\n";
+  }
+  if (on_ground) {
+    // the pose given (the file's, else the default), moved along the vertical coordinate until
+    // the contacts carry the body weight; the root's vertical translation does not change any
+    // muscle length, so the tendon states stay as they are
+    const Eigen::VectorXd q_given = x0.head(nq);
+    x0.head(nq) = lowerToCarryWeight(setup, q_given);
+    const int j = verticalCoordinate(setup, q_given);
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "simulate: --on-ground: %s %.4f -> %.4f m (moved by %+.4f m) so that the "
+                  "contacts carry the body weight\n",
+                  setup.skeleton.coordinate(j).name.c_str(), q_given[j], x0[j],
+                  x0[j] - q_given[j]);
+    std::cerr << buf;
   }
   const double setup_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_setup).count();

@@ -9,8 +9,10 @@
 /// CvodesIntegrator (BDF, dense Newton with the plant's analytic dynamics Jacobian, restarted
 /// at every control node). By default the motion starts from the model's default pose at rest,
 /// with activations equal to the initial excitations and every tendon force at its isometric
-/// equilibrium (restingState); `--on-ground` first lowers the pose until the contacts carry the
-/// body weight, and `--initial FILE` overrides any state named in the file's first row. Results go to an atomic result folder (engine/io/result_writer.hpp): states.csv,
+/// equilibrium (restingState); `--initial FILE` overrides any state named in the file's first
+/// row, and `--on-ground` then moves that pose (the file's, or the default) along its vertical
+/// coordinate until the contacts carry the body weight, reporting the shift. Results go to an
+/// atomic result folder (engine/io/result_writer.hpp): states.csv,
 /// controls.csv, solution.sto, grf.csv (every grf/<group>/x|y|z output, N), muscle_forces.csv
 /// (every muscle_force/<muscle> output, N), summary.json and the simulation settings.
 #include <functional>

@@ -32,6 +32,15 @@ RunFolder readConfigAndSummary(const fs::path& dir, const RegistrySet& reg) {
   for (const char* f : {"config.resolved.yaml", "summary.json"})
     if (!fs::is_regular_file(dir / f, ec))
       throw InputError(dir.string() + ": no " + f + " (not a dynopt results folder?)");
+  {
+    std::ifstream in(dir / "config.resolved.yaml");
+    std::string first;
+    std::getline(in, first);
+    if (first.rfind("# dynopt simulate settings", 0) == 0)
+      throw InputError(dir.string() +
+                       ": a dynopt simulate folder, not a run folder (its states.csv and "
+                       "grf.csv hold the simulation)");
+  }
   RunFolder r;
   r.dir = dir;
   r.task = loadTask(dir / "config.resolved.yaml", {}, reg);

@@ -548,6 +548,51 @@ TEST(MusculoskeletalCli, SimulatePlanarModelWritesItsFiles) {
   EXPECT_NEAR(g0.data(0, 8), 75.1646 * 9.80665, 1e-3);  // grf/total/y at t = 0
 }
 
+TEST(MusculoskeletalCli, OnGroundLowersThePoseTheUserGave) {
+  REQUIRE_MODEL(kPlanar);
+  TempDir d;
+  const auto& s = setupOf(kPlanar);
+  const double weight = s.plant->totalMass() * 9.80665;
+  const int ty = s.skeleton.coordinateIndex("pelvis_ty");
+  // a squat: bent hips, knees and ankles, without pelvis_ty (the default pelvis height would
+  // leave the feet in the air) and, in the second file, with a pelvis far too low
+  const auto squat = [&](const fs::path& f, bool with_pelvis) {
+    std::ofstream o(f);
+    o << "time,q/hip_flexion_r,q/hip_flexion_l,q/knee_angle_r,q/knee_angle_l,q/ankle_angle_r,"
+         "q/ankle_angle_l"
+      << (with_pelvis ? ",q/pelvis_ty" : "") << "\n0,0.9,0.9,-1.4,-1.4,0.4,0.4"
+      << (with_pelvis ? ",0.5" : "") << "\n";
+  };
+  squat(d.path / "squat.csv", false);
+  squat(d.path / "low.csv", true);
+  for (const char* file : {"squat.csv", "low.csv"}) {
+    const std::string out = std::string("out_") + file;
+    const CliRun r = runDynopt(d.path, "simulate '" + kPlanar.string() +
+                                           "' --constant 0.05 --duration 0.01 --on-ground "
+                                           "--initial " + file + " -o " + out);
+    ASSERT_EQ(r.code, 0) << r.err;
+    // the contacts carry the body weight at t = 0, in the squat the file gave
+    const Table g = readTable(d.path / out / "grf.csv");
+    EXPECT_NEAR(g.data(0, 8), weight, 1e-3) << file;
+    const Table st = readTable(d.path / out / "states.csv");
+    const auto col = [&](const std::string& n) {
+      return static_cast<int>(std::find(st.columns.begin(), st.columns.end(), n) -
+                              st.columns.begin());
+    };
+    EXPECT_DOUBLE_EQ(st.data(0, col("q/knee_angle_r")), -1.4) << file;
+    EXPECT_DOUBLE_EQ(st.data(0, col("q/hip_flexion_l")), 0.9) << file;
+    // and the shift is reported: from the given pelvis height to the one that carries the body
+    const double given = std::string(file) == "low.csv" ? 0.5 : s.skeleton.defaultCoordinates()[ty];
+    const double now = st.data(0, col("q/pelvis_ty"));
+    char expect[128];
+    std::snprintf(expect, sizeof expect, "--on-ground: pelvis_ty %.4f -> %.4f m (moved by %+.4f m)",
+                  given, now, now - given);
+    EXPECT_NE(r.err.find(expect), std::string::npos) << r.err;
+    if (std::string(file) == "low.csv") EXPECT_GT(now, 0.5);  // raised out of the ground
+    else EXPECT_LT(now, given);                               // lowered onto it
+  }
+}
+
 TEST(MusculoskeletalCli, SimulateFromAControlsFileAndInitialState) {
   REQUIRE_MODEL(kPlanar);
   TempDir d;
