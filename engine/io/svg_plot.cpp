@@ -24,6 +24,18 @@ int significantDigits(const std::string& s) {
   return n;
 }
 
+/// Coordinates in the SVG (pixels, 1 decimal).
+std::string px(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f", v);
+  return b;
+}
+
+/// Approximate width (px) of text in the 12 px sans-serif the plot uses.
+double textWidth(const std::string& s) { return 6.8 * static_cast<double>(s.size()); }
+
+}  // namespace
+
 std::string xmlEscape(const std::string& s) {
   std::string o;
   for (char c : s) {
@@ -38,18 +50,6 @@ std::string xmlEscape(const std::string& s) {
   }
   return o;
 }
-
-/// Coordinates in the SVG (pixels, 1 decimal).
-std::string px(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.1f", v);
-  return b;
-}
-
-/// Approximate width (px) of text in the 12 px sans-serif the plot uses.
-double textWidth(const std::string& s) { return 6.8 * static_cast<double>(s.size()); }
-
-}  // namespace
 
 std::string axisNote(const AxisTicks& t) {
   std::string n;
@@ -112,7 +112,8 @@ AxisTicks niceTicks(double lo, double hi, int target) {
     t.offset = t.lo;
   // common power of ten (multiple of 3) for very large or very small ticks
   const double top = std::max(std::abs(t.lo - t.offset), std::abs(t.hi - t.offset));
-  if (top >= 1e4 || top < 1e-2) t.exponent = static_cast<int>(std::floor(std::log10(top) / 3.0)) * 3;
+  if (top >= 1e4 || top < 1e-2)
+    t.exponent = static_cast<int>(std::floor(std::log10(top) / 3.0)) * 3;
   const double s = t.step / std::pow(10.0, t.exponent);
   t.decimals = std::max(0, -static_cast<int>(std::floor(std::log10(s) + 1e-9)));
   return t;

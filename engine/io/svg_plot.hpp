@@ -40,6 +40,9 @@ AxisTicks niceTicks(double lo, double hi, int target = 5);
 /// The label of tick value v of the axis `t` (in units of 10^t.exponent).
 std::string tickLabel(double v, const AxisTicks& t);
 
+/// Text with & < > ' " escaped for XML and HTML.
+std::string xmlEscape(const std::string& s);
+
 /// v with at most `digits` significant digits, without trailing zeros ("0.9609", "12.5").
 std::string formatSignificant(double v, int digits = 4);
 

@@ -648,7 +648,8 @@ void movePointsIntoPointsFolder(const SweepConfig& cfg,
       if (ec) continue;
       ++moved;
       for (const char* ext : {".log", ".post.log"})
-        if (fs::exists(old.string() + ext, ec)) fs::rename(old.string() + ext, now.string() + ext, ec);
+        if (fs::exists(old.string() + ext, ec))
+          fs::rename(old.string() + ext, now.string() + ext, ec);
     }
   if (moved)
     std::fprintf(stderr, "sweep: moved %d point folder(s) of an earlier sweep into %s/points\n",

@@ -213,14 +213,16 @@ void musculoskeletalPlots(const MusculoskeletalRun& m, ordered_json& j) {
   ordered_json ex = plotJson("excitations", "Excitations", "excitation", "-");
   ordered_json ac = plotJson("activations", "Activations", "activation", "-");
   ordered_json fo = plotJson("muscle_forces", "Muscle (tendon) forces", "force", "N");
-  ordered_json mr = plotJson("metabolic_muscles", "Metabolic rate per muscle", "metabolic rate", "W");
+  ordered_json mr =
+      plotJson("metabolic_muscles", "Metabolic rate per muscle", "metabolic rate", "W");
   ex["range"] = ac["range"] = {0.0, 1.0};
   for (const auto& ms : m.setup.model.muscles) {
     if (const int i = indexOf(cn, "e/" + ms.name); i >= 0)
       ex["series"].push_back(seriesJson(ms.name, column(tr.controls, i)));
     if (const int i = indexOf(sn, "a/" + ms.name); i >= 0)
       ac["series"].push_back(seriesJson(ms.name, column(tr.states, i)));
-    if (const auto* v = out("muscle_force/" + ms.name)) fo["series"].push_back(seriesJson(ms.name, *v));
+    if (const auto* v = out("muscle_force/" + ms.name))
+      fo["series"].push_back(seriesJson(ms.name, *v));
     if (const auto* v = out("metabolic_rate/" + ms.name))
       mr["series"].push_back(seriesJson(ms.name, *v));
   }
@@ -242,7 +244,8 @@ void musculoskeletalPlots(const MusculoskeletalRun& m, ordered_json& j) {
   ordered_json res = plotJson("reserves", "Reserve actuator controls", "control", "-");
   for (size_t k = 0; k < cn.size(); ++k)
     if (cn[k].rfind("tau/", 0) == 0)
-      res["series"].push_back(seriesJson(cn[k].substr(4), column(tr.controls, static_cast<int>(k))));
+      res["series"].push_back(
+          seriesJson(cn[k].substr(4), column(tr.controls, static_cast<int>(k))));
   if (!res["series"].empty()) plots.push_back(res);
   j["plots"] = plots;
   j["body_weight_N"] = weight;
@@ -279,7 +282,8 @@ void musculoskeletalPlots(const MusculoskeletalRun& m, ordered_json& j) {
   sk["groups"] = kin.groups();
   sk["ground_height"] = kin.groundHeight();
   ordered_json muscles = ordered_json::array();
-  for (const auto& mu : kin.muscles()) muscles.push_back({{"name", mu.name}, {"points", mu.points}});
+  for (const auto& mu : kin.muscles())
+    muscles.push_back({{"name", mu.name}, {"points", mu.points}});
   sk["muscles"] = muscles;
 
   ordered_json frames = ordered_json::array(), com = ordered_json::array(),

@@ -7,6 +7,7 @@
 
 #include "engine/core/error.hpp"
 #include "engine/io/atomic_file.hpp"
+#include "engine/io/svg_plot.hpp"
 #include "tasks/report/report_data.hpp"
 
 namespace fs = std::filesystem;
@@ -46,20 +47,6 @@ std::string scriptSafe(std::string s) {
   for (size_t at = s.find("</"); at != std::string::npos; at = s.find("</", at + 2))
     s.replace(at, 2, "<\\/");
   return s;
-}
-
-std::string htmlEscape(const std::string& s) {
-  std::string o;
-  for (char ch : s) {
-    switch (ch) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += ch;
-    }
-  }
-  return o;
 }
 
 /// True if some file of the point folder is newer than its report.html.
@@ -127,9 +114,9 @@ std::string reportHtml(const ordered_json& data_in, const WebAssets& web) {
   h += "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; "
        "script-src 'unsafe-inline'; style-src 'unsafe-inline'; img-src data:\">\n";
   h += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
-  h += "<meta name=\"generator\" content=\"dynopt " + htmlEscape(data.value("dynopt_version", "")) +
-       (web.chart_version.empty() ? "" : ", uPlot " + htmlEscape(web.chart_version)) + "\">\n";
-  h += "<title>" + htmlEscape(title) + "</title>\n";
+  h += "<meta name=\"generator\" content=\"dynopt " + xmlEscape(data.value("dynopt_version", "")) +
+       (web.chart_version.empty() ? "" : ", uPlot " + xmlEscape(web.chart_version)) + "\">\n";
+  h += "<title>" + xmlEscape(title) + "</title>\n";
   if (!web.chart_css.empty()) h += "<style>\n" + web.chart_css + "\n</style>\n";
   h += "<style>\n" + web.page_css + "\n</style>\n</head>\n<body>\n<div id=\"app\"></div>\n";
   h += "<script type=\"application/json\" id=\"dynopt-data\">" + scriptSafe(data.dump()) +

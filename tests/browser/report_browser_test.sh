@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # CTest `report_browser`: makes a jaw-cycle run and a small sweep with the built dynopt (both
-# write their reports) and checks the reports in headless Chromium (report_browser_test.mjs). Skips (exit 77,
-# CTest SKIP_RETURN_CODE) with a message when node, Chromium or web/node_modules is missing;
-# scripts/setup.sh installs all three.
+# write their reports) and checks the reports in headless Chromium (report_browser_test.mjs).
+# Skips (exit 77, CTest SKIP_RETURN_CODE) with a message when node, Chromium or
+# web/node_modules is missing; scripts/setup.sh installs all three.
 # With DYNOPT_UPDATE_DOCS=1 the README picture docs/report.png is replaced by the new one.
 # usage: report_browser_test.sh DYNOPT SOURCE_DIR OUT_DIR
 set -euo pipefail

@@ -7,34 +7,18 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "bodies/models/model_file.hpp"
 #include "engine/core/error.hpp"
+#include "tests/support/test_files.hpp"
 
 using namespace dynopt;
 namespace fs = std::filesystem;
 
+using dynopt::testing::slurp;
+using dynopt::testing::TempDir;
+
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string t = (fs::temp_directory_path() / "dynopt_fitpaths_XXXXXX").string();
-    path = mkdtemp(t.data());
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
 
 const fs::path kJaw = fs::path(DYNOPT_SOURCE_DIR) / "configs" / "models" / "jaw_hyoid.yaml";
 
@@ -60,7 +44,8 @@ TEST(FitPaths, RefitsOnlyWhatIsStaleAndKeepsTheFile) {
   std::string text = slurp(kJaw);
   const std::string from = "{body: mandible, location: [0.06634, -0.06798, -0.00773]}";
   ASSERT_NE(text.find(from), std::string::npos);
-  text.replace(text.find(from), from.size(), "{body: mandible, location: [0.06534, -0.06798, -0.00773]}");
+  text.replace(text.find(from), from.size(),
+               "{body: mandible, location: [0.06534, -0.06798, -0.00773]}");
   std::ofstream(f) << text;
   o = tasks::fitPathsInFile(f);
   EXPECT_TRUE(o.written);

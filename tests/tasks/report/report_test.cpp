@@ -11,41 +11,23 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
-#include <sstream>
 
-#include "engine/config/config_loader.hpp"
-#include "engine/config/config_node.hpp"
 #include "engine/study/study.hpp"
 #include "tasks/register/register_all.hpp"
 #include "tasks/report/report_data.hpp"
 #include "tasks/report/report_kinematics.hpp"
 #include "tasks/results/run_folder.hpp"
+#include "tests/support/test_files.hpp"
 
 using namespace dynopt;
 using namespace dynopt::tasks;
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
 
+using dynopt::testing::slurp;
+using dynopt::testing::TempDir;
+
 namespace {
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string t = (fs::temp_directory_path() / "dynopt_report_XXXXXX").string();
-    path = mkdtemp(t.data());
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
-std::string readAll(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 /// Sets an environment variable for the scope.
 struct ScopedEnv {
@@ -76,29 +58,13 @@ std::string planarTask(int intervals = 5) {
          " }\nsolver: { type: ipopt, hessian: limited_memory, max_iterations: 2 }\n";
 }
 
-const char* kDi = R"(name: di
-plant: { type: double_integrator }
-problem:
-  time: { initial: 0.0, final: 1.0 }
-  initial: { x: 0.0, v: 0.0 }
-  final: { x: 1.0, v: 0.0 }
-  costs:
-    - { type: control_effort, weight: 1.0 }
-transcription: { type: trapezoidal, intervals: 8 }
-solver: { type: ipopt, hessian: exact }
-)";
-
 class ReportTest : public ::testing::Test {
  protected:
   void SetUp() override { registerAll(reg); }
   RunOutcome run(const std::string& text, const fs::path& dir,
                  const std::vector<std::string>& sets = {}) {
-    ConfigNode root = parseYaml(text, (dir.parent_path() / "task.yaml").string());
-    applyOverride(root, "output.dir=" + dir.string(), 1);
-    for (size_t i = 0; i < sets.size(); ++i) applyOverride(root, sets[i], static_cast<int>(i) + 2);
-    RunOptions ro;
-    ro.log = [this](const std::string& l) { log += l + "\n"; };
-    return runTask(readTask(root, reg, dir.parent_path() / "task.yaml"), reg, ro);
+    return dynopt::testing::runTaskText(reg, text, dir, sets,
+                                        [this](const std::string& l) { log += l + "\n"; });
   }
   /// The JSON data inside a report.html.
   static ordered_json dataOf(const std::string& html) {
@@ -127,7 +93,7 @@ TEST_F(ReportTest, RunsOfMusculoskeletalPlantsWriteACompleteReport) {
   const fs::path rep = d.path / "r" / "report.html";
   ASSERT_TRUE(fs::exists(rep)) << log;
   EXPECT_NE(log.find("report written to"), std::string::npos) << log;
-  const std::string html = readAll(rep);
+  const std::string html = slurp(rep);
   // self-contained: no address in any src or href, no fetch allowed
   EXPECT_FALSE(std::regex_search(html, std::regex(R"((src|href)\s*=\s*["']?(https?:)?//)")));
   EXPECT_NE(html.find("Content-Security-Policy\" content=\"default-src 'none'"),
@@ -182,12 +148,12 @@ TEST_F(ReportTest, OutputReportFalseAndOtherPlantsWriteNoReport) {
   TempDir d;
   run(planarTask(), d.path / "off", {"output.report=false"});
   EXPECT_FALSE(fs::exists(d.path / "off" / "report.html"));
-  run(kDi, d.path / "di");
+  run(dynopt::testing::kDoubleIntegratorTask, d.path / "di");
   EXPECT_FALSE(fs::exists(d.path / "di" / "report.html"));
   // but dynopt report makes one for any plant: states and controls by unit
   const ReportOutcome o = writeReport(d.path / "di", d.path / "di.html", reg);
   EXPECT_EQ(o.file, d.path / "di.html");
-  const ordered_json j = dataOf(readAll(d.path / "di.html"));
+  const ordered_json j = dataOf(slurp(d.path / "di.html"));
   ASSERT_EQ(j["plots"].size(), 3u);  // x (m), v (m/s), u (m/s^2)
   EXPECT_EQ(j["plots"][0]["ylabel"], "value (m)");
   EXPECT_EQ(j["plots"][0]["series"][0]["name"], "x");
@@ -209,7 +175,7 @@ TEST_F(ReportTest, MissingChartsGiveABannerMissingPageScriptsAnError) {
     const ReportOutcome o = writeReport(d.path / "r", {}, reg);
     ASSERT_EQ(o.warnings.size(), 1u);
     EXPECT_NE(o.warnings[0].find("uPlot was not found"), std::string::npos);
-    const std::string html = readAll(d.path / "r" / "report.html");
+    const std::string html = slurp(d.path / "r" / "report.html");
     EXPECT_NE(dataOf(html).value("charts_missing", "").find("npm ci"), std::string::npos);
     EXPECT_EQ(html.find("uPlot 1."), std::string::npos);
   }
@@ -245,9 +211,12 @@ TEST_F(ReportTest, SweepReportsLinkThePointsReports) {
   std::ofstream(sw / "p3" / "summary.json") << R"({"status": "failed", "converged": false})";
   std::ofstream(sw / "table.json") << R"J({"axes": [{"key": "problem.time.final", "label": "T (s)",
     "values": ["0.3", "0.4", "0.5"]}], "points": [
-    {"problem.time.final": 0.3, "result": "elsewhere/p1", "status": "max_iterations", "objective": 2.0},
-    {"problem.time.final": 0.4, "result": "elsewhere/p2", "status": "max_iterations", "objective": 1.5},
-    {"problem.time.final": 0.5, "result": "elsewhere/p3", "status": "failed", "objective": null}]})J";
+    {"problem.time.final": 0.3, "result": "elsewhere/p1", "status": "max_iterations",
+     "objective": 2.0},
+    {"problem.time.final": 0.4, "result": "elsewhere/p2", "status": "max_iterations",
+     "objective": 1.5},
+    {"problem.time.final": 0.5, "result": "elsewhere/p3", "status": "failed",
+     "objective": null}]})J";
   ASSERT_TRUE(isSweepFolder(sw));
   EXPECT_FALSE(isSweepFolder(sw / "p1"));
   const auto t2 = fs::last_write_time(sw / "p2" / "report.html");
@@ -255,7 +224,7 @@ TEST_F(ReportTest, SweepReportsLinkThePointsReports) {
   // p1 had no report: written now; p2's is current: kept; p3 failed: no link
   EXPECT_TRUE(fs::exists(sw / "p1" / "report.html"));
   EXPECT_EQ(fs::last_write_time(sw / "p2" / "report.html"), t2);
-  const ordered_json j = dataOf(readAll(sw / "report.html"));
+  const ordered_json j = dataOf(slurp(sw / "report.html"));
   EXPECT_EQ(j["kind"], "sweep");
   ASSERT_EQ(j["points"].size(), 3u);
   EXPECT_EQ(j["points"][0]["report"], "p1/report.html");
@@ -267,7 +236,7 @@ TEST_F(ReportTest, SweepReportsLinkThePointsReports) {
   fs::last_write_time(sw / "p2" / "test_metrics.json", t2 + std::chrono::seconds(5));
   writeReport(sw, {}, reg);
   EXPECT_GT(fs::last_write_time(sw / "p2" / "report.html"), t2);
-  EXPECT_EQ(dataOf(readAll(sw / "p2" / "report.html"))["metrics"]["test_metrics.json"]["height_m"],
+  EXPECT_EQ(dataOf(slurp(sw / "p2" / "report.html"))["metrics"]["test_metrics.json"]["height_m"],
             0.25);
 }
 

@@ -5,65 +5,37 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "bodies/skeleton/skeleton_algorithms.hpp"
-#include "engine/config/config_loader.hpp"
-#include "engine/config/config_node.hpp"
 #include "engine/study/study.hpp"
 #include "tasks/register/register_all.hpp"
+#include "tests/support/test_files.hpp"
 
 using namespace dynopt;
 using namespace dynopt::tasks;
 namespace fs = std::filesystem;
 
+using dynopt::testing::slurp;
+using dynopt::testing::TempDir;
+
 namespace {
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string t = (fs::temp_directory_path() / "dynopt_runfolder_XXXXXX").string();
-    path = mkdtemp(t.data());
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
-std::string readAll(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+// the double integrator by Hermite-Simpson (mesh points and midpoints in the files)
+std::string hermiteSimpson() {
+  std::string t = dynopt::testing::kDoubleIntegratorTask;
+  const std::string from = "type: trapezoidal, intervals: 8";
+  return t.replace(t.find(from), from.size(), "type: hermite_simpson, intervals: 6");
 }
-
-const char* kDi = R"(name: di
-plant: { type: double_integrator }
-problem:
-  time: { initial: 0.0, final: 1.0 }
-  initial: { x: 0.0, v: 0.0 }
-  final: { x: 1.0, v: 0.0 }
-  costs:
-    - { type: control_effort, weight: 1.0 }
-transcription: { type: hermite_simpson, intervals: 6 }
-solver: { type: ipopt, hessian: exact, tolerance: 1.0e-8 }
-)";
+const std::string kDi = hermiteSimpson();
 
 class RunFolderTest : public ::testing::Test {
  protected:
   void SetUp() override { registerAll(reg); }
   RunOutcome run(const std::string& text, const fs::path& dir,
                  const std::vector<std::string>& sets = {}) {
-    ConfigNode root = parseYaml(text, (dir.parent_path() / "task.yaml").string());
-    applyOverride(root, "output.dir=" + dir.string(), 1);
-    for (size_t i = 0; i < sets.size(); ++i) applyOverride(root, sets[i], static_cast<int>(i) + 2);
-    RunOptions ro;
-    ro.log = [](const std::string&) {};
-    return runTask(readTask(root, reg, dir.parent_path() / "task.yaml"), reg, ro);
+    return dynopt::testing::runTaskText(reg, text, dir, sets);
   }
   RegistrySet reg;
 };
@@ -125,7 +97,7 @@ TEST_F(RunFolderTest, BadFoldersFailWithTheFileNamed) {
   EXPECT_NE(error(d.path / "nothing").find("no such results folder"), std::string::npos);
   // a column of the plant missing from states.csv
   fs::copy(r, d.path / "cols", fs::copy_options::recursive);
-  std::string st = readAll(r / "states.csv");
+  std::string st = slurp(r / "states.csv");
   st.replace(st.find(",v"), 2, ",w");
   std::ofstream(d.path / "cols" / "states.csv") << st;
   EXPECT_NE(error(d.path / "cols").find("states.csv: no column 'v' of the plant"),
