@@ -588,7 +588,8 @@
       const BW = spec.body_weight_N;
       scales.y = { range: () => [lo, hi] };
       scales.bw = { range: () => [lo / BW, hi / BW] };
-      axes.push({ scale: 'bw', side: 1, label: 'force (body weights, BW = ' + fmt(BW) + ' N)', size: axisSize, labelSize: 20, grid: { show: false }, values: ticks });
+      axes.push({ scale: 'bw', side: 1, label: 'force (BW)', size: axisSize, labelSize: 20, grid: { show: false }, values: ticks });
+      add(div, 'div', 'hint', 'right axis in body weights: 1 BW = ' + fmt(BW) + ' N');
       const y = spec.series.find((s) => s.name === 'y') || spec.series[0];
       series.push({ label: y.name + ' in BW', scale: 'bw', stroke: 'rgba(0,0,0,0)', width: 0, points: { show: false }, value: (u, v) => fmt(v) + ' BW' });
       values.push(y.data.map((v) => (v === null ? null : v / BW)));
