@@ -695,8 +695,8 @@ TEST(Cli, ReportCommand) {
   EXPECT_NE(ok.err.find("report written to page.html"), std::string::npos) << ok.err;
   EXPECT_NE(slurp(box.dir() / "page.html").find("<!DOCTYPE html>"), std::string::npos);
   EXPECT_EQ(box.run("report --help").code, 0);
-  for (const std::string& bad : {"report", "report nothing", "report r --bogus", "report r -o r",
-                                 "report r r"}) {
+  for (const char* bad :
+       {"report", "report nothing", "report r --bogus", "report r -o r", "report r r"}) {
     const Result e = box.run(bad);
     EXPECT_EQ(e.code, 2) << bad << ": " << e.err;
     EXPECT_NE(e.err.find("dynopt: error: "), std::string::npos) << bad << ": " << e.err;
