@@ -32,7 +32,7 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initi
 # what it uses, listed below: the project's libraries it includes (PUBLIC, so they follow it),
 # then the packages its own sources use. Dependencies go one way, engine <- bodies <- tasks <-
 # speech <- app (inside the engine: core <- function <- ocp, integration, solver <- io <-
-# transcription <- config <- components, study), so no link group is needed.
+# transcription <- config <- components, study; io <- sweep), so no link group is needed.
 set(DYNOPT_DEPS_engine_core Eigen3::Eigen)
 set(DYNOPT_DEPS_engine_function dynopt_engine_core)
 set(DYNOPT_DEPS_engine_ocp dynopt_engine_function)
@@ -44,7 +44,7 @@ set(DYNOPT_DEPS_engine_config dynopt_engine_ocp dynopt_engine_solver dynopt_engi
   PRIVATE yaml-cpp)
 set(DYNOPT_DEPS_engine_components dynopt_engine_config PRIVATE PkgConfig::IPOPT)
 set(DYNOPT_DEPS_engine_study dynopt_engine_config dynopt_engine_io)
-set(DYNOPT_DEPS_engine_sweep dynopt_engine_core PRIVATE yaml-cpp)
+set(DYNOPT_DEPS_engine_sweep dynopt_engine_io PRIVATE yaml-cpp)
 set(DYNOPT_DEPS_bodies_skeleton dynopt_engine_core)
 set(DYNOPT_DEPS_bodies_muscle dynopt_engine_core)
 set(DYNOPT_DEPS_bodies_paths dynopt_bodies_skeleton)
@@ -55,7 +55,9 @@ set(DYNOPT_DEPS_bodies_models dynopt_bodies_contact dynopt_bodies_metabolics dyn
 set(DYNOPT_DEPS_tasks_examples dynopt_engine_config)
 set(DYNOPT_DEPS_tasks_musculoskeletal dynopt_bodies_models dynopt_engine_config
   dynopt_engine_integration dynopt_engine_io dynopt_engine_solver)
-set(DYNOPT_DEPS_speech_jaw dynopt_tasks_musculoskeletal PRIVATE yaml-cpp)
+set(DYNOPT_DEPS_tasks_results dynopt_tasks_musculoskeletal)
+set(DYNOPT_DEPS_tasks_report dynopt_tasks_results dynopt_engine_study)
+set(DYNOPT_DEPS_speech_jaw dynopt_tasks_results)
 
 foreach(module engine bodies tasks speech)
   file(GLOB _subs LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/${module}/*)
@@ -94,7 +96,10 @@ set(DYNOPT_O3_SOURCES
   bodies/paths/path_surrogate.cpp
   bodies/muscle/muscle_kernels.cpp
   bodies/contact/contact_kernels.cpp
-  bodies/models/musculoskeletal_plant.cpp)
+  bodies/models/musculoskeletal_plant.cpp
+  bodies/models/musculoskeletal_dynamics.cpp
+  bodies/models/musculoskeletal_implicit.cpp
+  bodies/models/musculoskeletal_outputs.cpp)
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   foreach(_f ${DYNOPT_O3_SOURCES})
     set_source_files_properties(${PROJECT_SOURCE_DIR}/${_f} PROPERTIES COMPILE_OPTIONS "-O3")
@@ -108,7 +113,7 @@ list(REMOVE_ITEM _app_src ${PROJECT_SOURCE_DIR}/app/main.cpp)
 add_library(dynopt_app STATIC ${_app_src})
 target_include_directories(dynopt_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dynopt_app PUBLIC dynopt_engine_components dynopt_engine_study
-  dynopt_engine_sweep dynopt_tasks_examples dynopt_speech_jaw)
+  dynopt_engine_sweep dynopt_tasks_examples dynopt_tasks_report dynopt_speech_jaw)
 add_executable(dynopt ${PROJECT_SOURCE_DIR}/app/main.cpp)
 target_link_libraries(dynopt PRIVATE dynopt_app)
 
@@ -162,6 +167,12 @@ if(DYNOPT_BUILD_TESTS)
     endforeach()
   endforeach()
   dynopt_add_tests(app_tests ${PROJECT_SOURCE_DIR}/tests/app app ${DYNOPT_TEST_LIBS_app})
+  # the HTML reports in headless Chromium (tests/browser; skips, exit 77, without node,
+  # Chromium or web/node_modules); screenshots in build/report_browser/
+  add_test(NAME report_browser
+    COMMAND ${PROJECT_SOURCE_DIR}/tests/browser/report_browser_test.sh $<TARGET_FILE:dynopt>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/report_browser)
+  set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 endif()
 
 if(DYNOPT_BUILD_BENCHMARKS)

@@ -1,6 +1,7 @@
 /// \file main.cpp
 /// The `dynopt` command-line tool: run, check and describe YAML tasks; sweep a task over a
-/// grid; check, import and simulate musculoskeletal models; post-process speech results. Each
+/// grid; check, import, fit and simulate musculoskeletal models; write HTML reports;
+/// post-process speech results. Each
 /// command is its own file (app/cmd_*.cpp, commands.hpp); this file dispatches and turns
 /// errors into exit codes.
 ///
@@ -33,7 +34,9 @@ const char* const kUsage =
     "  sweep SWEEP.yaml    solve a task over a grid of --set values in parallel processes\n"
     "  simulate MODEL.yaml forward-simulate a model with given excitations (CVODES)\n"
     "  import-osim IN.osim convert an OpenSim model to a dynopt model file\n"
+    "  model fit-paths M   fit a model file's stale path surrogates and store them in it\n"
     "  speech metrics DIR  post-process jaw-cycle results (speech_metrics.json, speech/README.md)\n"
+    "  report DIR          write DIR/report.html: summary, plots, animation (run or sweep folder)\n"
     "\n"
     "options:\n"
     "  -h, --help          help (also after a command: dynopt run --help)\n"
@@ -64,13 +67,16 @@ int main(int argc, char** argv) {
     if (cmd == "run") return cmdRun(rest);
     if (cmd == "check") return cmdCheck(rest);
     if (cmd == "describe") return cmdDescribe(rest);
+    if (cmd == "report") return cmdReport(rest);
+    if (cmd == "model") return cmdModel(rest);
     if (cmd == "import-osim") return cmdImportOsim(rest);
     if (cmd == "speech") return cmdSpeech(rest);
     if (cmd == "simulate") return cmdSimulate(rest);
     if (cmd == "sweep") return cmdSweep(argc - 2, argv + 2, argv[0]);
     throw dynopt::InputError("unknown command '" + cmd + "'" +
                              dynopt::didYouMean(cmd, {"run", "check", "describe", "sweep",
-                                                      "simulate", "import-osim", "speech"}) +
+                                                      "simulate", "import-osim", "speech",
+                                                      "report", "model"}) +
                              " (dynopt --help lists the commands)");
   } catch (const dynopt::ConfigError& e) {
     std::cerr << e.what() << "\n";

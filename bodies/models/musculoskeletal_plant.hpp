@@ -22,6 +22,15 @@
 /// path's gradient and Hessian (\f$v^{MT} = \nabla l \cdot \dot q_s\f$). No exact Hessian: use the
 /// limited-memory Hessian with this plant (as Moco and PredSim do for gait).
 ///
+/// Outputs (musculoskeletal_outputs.cpp, one table entry each): com/{x,y,z} (m),
+/// com_velocity/{x,y,z} (m/s), com/apex_height (m: \f$\hat u \cdot c +
+/// \max_\epsilon(\hat u \cdot \dot c, 0)^2 / 2|g|\f$, \f$\hat u = -g/|g|\f$, the height the
+/// mass centre reaches in free flight; \f$\epsilon\f$ = 0.01 m/s), grf/{group,total}/{x,y,z} (N),
+/// marker/<marker>/{x,y,z} (m), marker_velocity/<marker>/{x,y,z} (m/s),
+/// separation/<bodyA>/<bodyB> (m: z of A's origin minus z of B's, ground frame; each pair once,
+/// A before B in model order), metabolic_rate, metabolic_rate_with_basal, metabolic/<term>,
+/// metabolic_rate/<muscle> (W), muscle_force/<muscle> (N).
+///
 /// Implicit multibody option (Falisse et al. 2019): accelerations become controls
 /// qdd/<coordinate>, \f$\dot v = \ddot q\f$, and the inverse-dynamics residual
 /// \f$ID(q, v, \ddot q) - \tau = 0\f$ is a plant path constraint (see `pathConstraints()`).
@@ -32,6 +41,7 @@
 #include "bodies/contact/ground_contact.hpp"
 #include "bodies/metabolics/muscle_metabolics.hpp"
 #include "bodies/models/model_description.hpp"
+#include "bodies/models/musculoskeletal_options.hpp"
 #include "bodies/muscle/hill_muscle.hpp"
 #include "bodies/skeleton/skeleton_model.hpp"
 #include "engine/ocp/plant.hpp"
@@ -57,20 +67,6 @@ class MusclePathModel {
                                      double* hess) const;
 };
 using MusclePathPtr = std::shared_ptr<const MusclePathModel>;
-
-struct MusculoskeletalPlantOptions {
-  /// Coordinates (globs) that get a reserve actuator control tau/<coordinate>.
-  std::vector<std::string> reserve_coordinates;
-  double reserve_optimal_force = 1.0;  ///< N m (or N) per unit reserve control
-  double reserve_bound = 1.0;          ///< |reserve control| bound (-)
-  bool implicit_multibody = false;     ///< accelerations as controls + ID residual
-  double acceleration_bound = 1000.0;  ///< |qdd| bound in the implicit form (rad/s^2 or m/s^2)
-  double min_excitation = 0.0;         ///< excitation lower bound (-)
-  std::string metabolic_model = "";    ///< override of the model's setting ("" = model's)
-  /// Muscles (names or globs) modelled with a rigid tendon (no ft/ state); the others keep the
-  /// elastic tendon and its tendon-force state.
-  std::vector<std::string> rigid_tendons;
-};
 
 class MusculoskeletalPlant final : public Plant {
  public:
@@ -101,7 +97,7 @@ class MusculoskeletalPlant final : public Plant {
  private:
   std::shared_ptr<Core> core_;
   PointFunctionPtr dynamics_;
-  std::vector<std::string> output_names_;
+  std::vector<std::string> output_names_, output_units_;
 };
 
 }  // namespace dynopt::bodies

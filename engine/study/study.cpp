@@ -10,6 +10,7 @@
 #include "engine/core/timer.hpp"
 #include "engine/io/result_writer.hpp"
 #include "engine/io/table_io.hpp"
+#include "engine/study/post_steps.hpp"
 
 namespace dynopt {
 
@@ -113,6 +114,19 @@ void Study::buildProblem(const RegistrySet& reg) {
   applyBounds(c.problem.final, "final", BoundsPart::Final);
   for (const auto& [glob, v] : c.problem.guess.values.items)
     located(m, joinPath("problem.guess.values", glob), [&] { return b.setGuess(glob, v); });
+  for (size_t i = 0; i < c.problem.tied_controls.size(); ++i) {  // after the bounds
+    const TiedControlConfig& t = c.problem.tied_controls[i];
+    const std::string at = indexPath("problem.tied_controls", i);
+    try {
+      b.tieControls(t.from, t.to, t.sign);
+    } catch (const ControlTieError& e) {
+      using F = ControlTieError::Field;
+      m.fail(e.field == F::Tie ? at : joinPath(at, e.field == F::From ? "from"
+                                                   : e.field == F::To ? "to"
+                                                                      : "sign"),
+             e.what());
+    }
+  }
 
   // costs and constraints
   GoalContext g;
@@ -357,11 +371,14 @@ RunOutcome runTask(const LoadedTask& task, const RegistrySet& reg, const RunOpti
   ro.write_sto = task.config.output.write_sto;
   ro.force = opt.force;
   writeResultFolder(dir, out.solution, resolvedYaml(task.config), ro);
-  const std::string line = "dynopt: results written to " + dir.string();
-  if (opt.log)
-    opt.log(line);
-  else
-    std::cerr << line << '\n';
+  const auto log = [&](const std::string& line) {
+    if (opt.log)
+      opt.log(line);
+    else
+      std::cerr << line << '\n';
+  };
+  log("dynopt: results written to " + dir.string());
+  out.failed_post_steps = runPostSteps({task, out.solution, dir, reg, log});  // post_steps.hpp
   out.exit_code = out.solution.converged ? 0 : 3;
   return out;
 }

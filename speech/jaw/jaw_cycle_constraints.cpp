@@ -16,7 +16,9 @@ std::string join(const std::vector<std::string>& v) {
 }  // namespace
 
 void IncisorOpeningConfig::validate(const ConfigChecker& c) const {
-  if (c.given("amplitude") && mode == OpeningMode::Closed)
+  // (the default value is accepted: config.resolved.yaml writes every field)
+  if (c.given("amplitude") && mode == OpeningMode::Closed &&
+      amplitude != IncisorOpeningConfig{}.amplitude)
     c.fail("amplitude", "'amplitude' applies to mode open only");
   if (closed_height && !std::isfinite(*closed_height))
     c.fail("closed_height", "must be a finite height (m)");

@@ -1,21 +1,20 @@
 #include "speech/jaw/speech_metrics.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
-#include <unistd.h>
 
 #include "bodies/metabolics/muscle_metabolics.hpp"
 #include "bodies/models/model_file.hpp"
 #include "bodies/models/model_paths.hpp"
 #include "engine/ocp/plant.hpp"
 #include "engine/core/error.hpp"
+#include "engine/io/atomic_file.hpp"
 #include "engine/io/table_io.hpp"
 #include "tasks/musculoskeletal/musculoskeletal_setup.hpp"
+#include "tasks/results/run_folder.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
@@ -108,17 +107,6 @@ ordered_json burstJson(const Burst& b) {
 /// Phase by which b follows a, in [0, 1) (periodic).
 double phaseLag(double a, double b) { return std::fmod(b - a + 10.0, 1.0); }
 
-void writeAtomic(const fs::path& p, const std::string& text) {
-  const fs::path tmp = p.string() + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream o(tmp, std::ios::binary);
-    if (!o) throw InputError(tmp.string() + ": cannot write");
-    o << text;
-    if (!o) throw InputError(tmp.string() + ": write error");
-  }
-  fs::rename(tmp, p);
-}
-
 }  // namespace
 
 std::string muscleGroup(const std::string& m) {
@@ -133,45 +121,16 @@ std::string muscleGroup(const std::string& m) {
   return "other";
 }
 
-ordered_json computeSpeechMetrics(const fs::path& dir) {
-  const fs::path resolved = dir / "config.resolved.yaml";
-  for (const char* f : {"config.resolved.yaml", "states.csv", "controls.csv", "summary.json"})
-    if (!fs::exists(dir / f)) throw InputError(dir.string() + ": no " + f + " (not a dynopt results folder?)");
-
-  // the plant, exactly as the run built it, from the resolved task (read directly rather than
-  // through the task reader, so that only the plant keys matter)
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(resolved.string());
-  } catch (const YAML::Exception& e) {
-    throw InputError(resolved.string() + ": " + e.what());
-  }
-  const YAML::Node pl = root["plant"];
-  if (!pl || !pl["type"] || pl["type"].as<std::string>() != "musculoskeletal" || !pl["model"])
-    throw InputError(resolved.string() + ": expected a musculoskeletal plant with a model file");
-  bodies::MusculoskeletalPlantOptions po;
-  if (pl["reserve_coordinates"])
-    po.reserve_coordinates = pl["reserve_coordinates"].as<std::vector<std::string>>();
-  if (pl["reserve_optimal_force"]) po.reserve_optimal_force = pl["reserve_optimal_force"].as<double>();
-  if (pl["reserve_bound"]) po.reserve_bound = pl["reserve_bound"].as<double>();
-  if (pl["min_excitation"]) po.min_excitation = pl["min_excitation"].as<double>();
-  if (pl["metabolic_model"]) po.metabolic_model = pl["metabolic_model"].as<std::string>();
-  if (pl["implicit_multibody"]) po.implicit_multibody = pl["implicit_multibody"].as<bool>();
-  if (pl["acceleration_bound"]) po.acceleration_bound = pl["acceleration_bound"].as<double>();
-  if (pl["rigid_tendons"]) po.rigid_tendons = pl["rigid_tendons"].as<std::vector<std::string>>();
-  fs::path model_file = pl["model"].as<std::string>();
-  if (model_file.is_relative()) model_file = dir / model_file;
-  const tasks::MusculoskeletalSetup setup = tasks::loadMusculoskeletalSetup(model_file.string(), po);
-  const PlantPtr plant = setup.plant;
-  const bodies::ModelDescription& model = setup.model;
-
-  const Table st = readTable(dir / "states.csv");
-  const Table ct = readTable(dir / "controls.csv");
-  const Trajectory tr = trajectoryFromTables({st, ct}, plant->stateNames(), plant->controlNames());
+ordered_json computeSpeechMetrics(const fs::path& dir, const RegistrySet& reg) {
+  // the plant, exactly as the run built it, from the resolved task (the strict task reader:
+  // a bad config.resolved.yaml fails with FILE:LINE:COL)
+  const tasks::MusculoskeletalRun run = tasks::readMusculoskeletalRun(dir, reg);
+  const PlantPtr plant = run.run.plant;
+  const bodies::ModelDescription& model = run.setup.model;
+  const Trajectory& tr = run.run.trajectory;
   const int n = tr.size();
   if (n < 3) throw InputError(dir.string() + ": fewer than 3 trajectory rows");
-  const std::string ttype =
-      root["transcription"] && root["transcription"]["type"] ? root["transcription"]["type"].as<std::string>() : "";
+  const std::string ttype = run.run.task.config.transcription.type;
   const bool simpson = ttype == "hermite_simpson" || ttype == "hs";
 
   // outputs to evaluate
@@ -195,27 +154,14 @@ ordered_json computeSpeechMetrics(const fs::path& dir) {
       outs.push_back("marker_velocity/" + mk + "/x");
       outs.push_back("marker_velocity/" + mk + "/y");
     }
-  const PointFunctionPtr fn = plant->outputs(outs);
-  auto ws = fn->createWorkspace();
-  const PointLayout L = plant->pointLayout();
-  std::vector<std::vector<double>> Y(outs.size(), std::vector<double>(n));
-  std::vector<double> w(L.size()), y(outs.size());
-  for (int k = 0; k < n; ++k) {
-    w[0] = tr.time[k];
-    for (int i = 0; i < L.nx; ++i) w[L.x(i)] = tr.states(k, i);
-    for (int j = 0; j < L.nu; ++j) w[L.u(j)] = tr.controls(k, j);
-    for (int l = 0; l < L.np; ++l) w[L.p(l)] = tr.parameters.size() > l ? tr.parameters(l) : 0.0;
-    fn->eval(ws.get(), w.data(), y.data());
-    for (size_t r = 0; r < outs.size(); ++r) Y[r][k] = y[r];
-  }
+  const std::vector<std::vector<double>> Y = tasks::evaluateOutputs(*plant, tr, outs);
   auto series = [&](const std::string& name) -> const std::vector<double>& {
     return Y[std::find(outs.begin(), outs.end(), name) - outs.begin()];
   };
 
   const double T = tr.time.back() - tr.time.front();
   const double f = 1.0 / T;
-  std::ifstream sin(dir / "summary.json");
-  const nlohmann::json summary = nlohmann::json::parse(sin);
+  const auto& summary = run.run.summary;
 
   ordered_json j;
   j["frequency_hz"] = f;
@@ -358,45 +304,13 @@ ordered_json computeSpeechMetrics(const fs::path& dir) {
   return j;
 }
 
-ordered_json writeSpeechMetrics(const fs::path& dir) {
-  ordered_json j = computeSpeechMetrics(dir);
+ordered_json writeSpeechMetrics(const fs::path& dir, const RegistrySet& reg) {
+  ordered_json j = computeSpeechMetrics(dir, reg);
   const std::string csv = j["_paths_csv"].get<std::string>();
   j.erase("_paths_csv");
-  writeAtomic(dir / "speech_paths.csv", csv);
-  writeAtomic(dir / "speech_metrics.json", j.dump(2) + "\n");
+  writeFileAtomically(dir / "speech_paths.csv", csv);
+  writeFileAtomically(dir / "speech_metrics.json", j.dump(2) + "\n");
   return j;
-}
-
-PathCacheReport cachePathSurrogates(const fs::path& model_file) {
-  std::ifstream in(model_file, std::ios::binary);
-  if (!in) throw InputError(model_file.string() + ": cannot open model file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string text = ss.str();
-  // drop a previously generated section (everything from its marker line on)
-  static const std::string kMarker = "# ---- path_surrogates: generated by `dynopt speech cache-paths`";
-  if (const size_t at = text.find(kMarker); at != std::string::npos) text.erase(at);
-  if (text.find("\npath_surrogates:") != std::string::npos)
-    throw InputError(model_file.string() +
-                     ": has a hand-written path_surrogates section; remove it first");
-  bodies::ModelDescription model = bodies::parseModelYaml(text, model_file.string());
-  const bodies::PathFitReport rep = bodies::fitPathSurrogates(model);
-  const std::string yaml = bodies::modelToYaml(model);
-  const size_t sec = yaml.find("\npath_surrogates:");
-  if (sec == std::string::npos) throw InternalError("cache-paths: no path_surrogates written");
-  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
-  text += "\n\n" + kMarker + " (" + std::to_string(rep.fitted) +
-          " fitted; a cache: refitted on load when the geometry or path_fitting changes,\n"
-          "# rerun the command after editing the model). Max length error " +
-          std::to_string(rep.max_error * 1e6) + " um (" + rep.worst_muscle + ").\n" +
-          yaml.substr(sec + 1);
-  writeAtomic(model_file, text);
-  // check: reloading reuses every surrogate
-  bodies::PathFitReport check;
-  bodies::loadModelFile(model_file.string(), {}, &check);
-  if (check.fitted != 0)
-    throw InternalError("cache-paths: " + std::to_string(check.fitted) + " surrogates still stale");
-  return {model.path_surrogates.size(), rep.max_error, rep.worst_muscle};
 }
 
 }  // namespace dynopt::speech

@@ -7,8 +7,9 @@
 /// `dynopt speech metrics DIR...` (app/cmd_speech.cpp); a sweep tabulates them with metric paths
 /// `speech_metrics.json:energy.per_cycle_J` (see engine/sweep/sweep.hpp).
 ///
-/// **Inputs.** `config.resolved.yaml` (the plant is rebuilt from it), `states.csv`,
-/// `controls.csv` and `summary.json` of the folder. The plant outputs `metabolic_rate`,
+/// **Inputs.** `config.resolved.yaml` (read by the task reader and the plant rebuilt from it,
+/// tasks/results/run_folder.hpp), `states.csv`, `controls.csv` and `summary.json` of the
+/// folder. The plant outputs `metabolic_rate`,
 /// `metabolic/<term>`, `metabolic_rate/<muscle>`, `marker/<name>/x|y` are evaluated at every
 /// row of the solution grid.
 ///
@@ -30,11 +31,14 @@
 /// and its maximum. Phases are t/T in [0, 1) with t = 0 the closed instant;
 /// `bursts.closer_peak_lag` (`closer_onset_lag`) is the phase by which the closers' peak (onset)
 /// follows the openers' peak (onset), in [0, 1).
-#include <cstddef>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
+
+namespace dynopt {
+class RegistrySet;
+}
 
 namespace dynopt::speech {
 
@@ -42,24 +46,13 @@ namespace dynopt::speech {
 std::string muscleGroup(const std::string& muscle);
 
 /// Computes the metrics of a result folder. \throws InputError when files are missing or the
-/// folder is not a musculoskeletal run
-nlohmann::ordered_json computeSpeechMetrics(const std::filesystem::path& dir);
+/// folder is not a musculoskeletal run (`reg`: the registries the run used, registerAll)
+nlohmann::ordered_json computeSpeechMetrics(const std::filesystem::path& dir,
+                                            const RegistrySet& reg);
 
 /// computeSpeechMetrics + atomic write of speech_metrics.json and speech_paths.csv; returns
 /// the metrics.
-nlohmann::ordered_json writeSpeechMetrics(const std::filesystem::path& dir);
-
-/// What cachePathSurrogates stored.
-struct PathCacheReport {
-  std::size_t cached = 0;    ///< path surrogates now in the file
-  double max_error = 0.0;    ///< m, largest validation length error of the fits
-  std::string worst_muscle;  ///< where it occurs
-};
-
-/// Fits the path surrogates of a hand-written model file and appends them as a generated
-/// `path_surrogates` section (replacing an earlier generated one; the rest of the file, with
-/// its comments, is kept), so that loading reuses them instead of refitting
-/// (`dynopt speech cache-paths`, app/cmd_speech.cpp).
-PathCacheReport cachePathSurrogates(const std::filesystem::path& model_file);
+nlohmann::ordered_json writeSpeechMetrics(const std::filesystem::path& dir,
+                                          const RegistrySet& reg);
 
 }  // namespace dynopt::speech

@@ -283,15 +283,29 @@ SimulationRun simulateModelFile(const SimulationRequest& q,
       log("dynopt: note: " + q.controls_file + ": ignored " + std::to_string(ignored.size()) +
           " column(s) that name no muscle: " + listSome(ignored));
   }
-  Eigen::VectorXd q0 = setup.skeleton.defaultCoordinates();
-  if (q.on_ground) q0 = lowerToCarryWeight(setup, q0);
-  Eigen::VectorXd x0 = restingState(setup, q0, u.values.row(0).transpose());
+  Eigen::VectorXd x0 =
+      restingState(setup, setup.skeleton.defaultCoordinates(), u.values.row(0).transpose());
   if (!q.initial_file.empty()) {
     std::vector<std::string> ignored;
     x0 = initialStateFromTable(setup, readTable(q.initial_file), q.initial_file, x0, &ignored);
     if (!ignored.empty())
       log("dynopt: note: " + q.initial_file + ": ignored " + std::to_string(ignored.size()) +
           " column(s) that name no state: " + listSome(ignored));
+  }
+  if (q.on_ground) {
+    // the pose given (the file's, else the default), moved along the vertical coordinate until
+    // the contacts carry the body weight; the root's vertical translation does not change any
+    // muscle length, so the tendon states stay as they are
+    const Eigen::VectorXd q_given = x0.head(nq);
+    x0.head(nq) = lowerToCarryWeight(setup, q_given);
+    const int j = verticalCoordinate(setup, q_given);
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "simulate: --on-ground: %s %.4f -> %.4f m (moved by %+.4f m) so that the "
+                  "contacts carry the body weight",
+                  setup.skeleton.coordinate(j).name.c_str(), q_given[j], x0[j],
+                  x0[j] - q_given[j]);
+    log(buf);
   }
   const double setup_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_setup).count();

@@ -9,9 +9,10 @@
 /// CvodesIntegrator (BDF, dense Newton with the plant's analytic dynamics Jacobian, restarted
 /// at every control node). By default the motion starts from the model's default pose at rest,
 /// with activations equal to the initial excitations and every tendon force at its isometric
-/// equilibrium (restingState); `on_ground` first lowers the pose until the contacts carry the
-/// body weight, and an initial-state file overrides any state named in its first row. Results
-/// go to an atomic result folder (engine/io/result_writer.hpp): states.csv,
+/// equilibrium (restingState); an initial-state file overrides any state named in its first
+/// row, and `on_ground` then moves that pose (the file's, or the default) along its vertical
+/// coordinate until the contacts carry the body weight, reporting the shift. Results go to an
+/// atomic result folder (engine/io/result_writer.hpp): states.csv,
 /// controls.csv, solution.sto, grf.csv (every grf/<group>/x|y|z output, N), muscle_forces.csv
 /// (every muscle_force/<muscle> output, N), summary.json and the simulation settings.
 #include <functional>
@@ -92,7 +93,8 @@ struct SimulationRequest {
   double duration = 0.0;           ///< s, > 0
   double output_step = 0.005;      ///< s, > 0
   std::string initial_file;        ///< states named in its first row override the default start
-  bool on_ground = false;          ///< lower the default pose until the contacts carry the weight
+  bool on_ground = false;          ///< move the start pose vertically until the contacts carry
+                                   ///< the body weight
   CvodesOptions cvodes = SimulationSettings::defaultSimulationCvodesOptions();
   std::string out_dir;             ///< "" = results/simulate_<model file stem>
   bool force = false;              ///< replace an existing results folder (atomically)

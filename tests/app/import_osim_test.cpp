@@ -11,18 +11,18 @@
 
 #include "app/commands.hpp"
 #include "tests/support/model_files.hpp"
-#include "tests/support/temp_dir.hpp"
+#include "tests/support/test_files.hpp"
 
 namespace dynopt {
 namespace {
 
 namespace fs = std::filesystem;
-using test_support::slurp;
+using testing::slurp;
 
-using test_support::kGait10;
-using test_support::kGait2354;
-using test_support::kJumper;
-using test_support::kModels;
+using testing::kGait10;
+using testing::kGait2354;
+using testing::kJumper;
+using testing::kModels;
 
 /// The exact arguments the shipped files were made with (see their headers).
 const std::vector<std::string> kFullbodyArgs = {

@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <string>
 
-#include "tests/support/temp_dir.hpp"
+#include "tests/support/test_files.hpp"
 
-namespace dynopt::test_support {
+namespace dynopt::testing {
 
 struct CliResult {
   int code = -1;  ///< exit code (-1: killed by a signal)
@@ -29,4 +29,4 @@ inline CliResult runDynopt(const std::filesystem::path& dir, const std::string& 
   return r;
 }
 
-}  // namespace dynopt::test_support
+}  // namespace dynopt::testing

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <string>
 
-namespace dynopt::test_support {
+namespace dynopt::testing {
 
 inline const std::string kModels = std::string(DYNOPT_SOURCE_DIR) + "/configs/models";
 inline const std::filesystem::path kFullBodyModel = kModels + "/fullbody_23dof_54mus.yaml";
@@ -19,12 +19,12 @@ inline const std::string kGait2354 = kShared + "/gait2354_simbody.osim";
 inline const std::string kGait10 = kShared + "/gait10dof18musc.osim";
 inline const std::string kJumper = kShared + "/jumper/DynamicJumperModel.osim";
 
-}  // namespace dynopt::test_support
+}  // namespace dynopt::testing
 
 /// Skips the test when the OpenSim source models are absent.
 #define SKIP_WITHOUT_SHARED()                                                                 \
-  if (!std::filesystem::exists(dynopt::test_support::kGait2354))                              \
-  GTEST_SKIP() << "OpenSim models not found at " << dynopt::test_support::kShared             \
+  if (!std::filesystem::exists(dynopt::testing::kGait2354))                              \
+  GTEST_SKIP() << "OpenSim models not found at " << dynopt::testing::kShared             \
                << " (../shared/data is not distributed with dynopt)"
 
 /// Skips the test when a shipped model file is absent.

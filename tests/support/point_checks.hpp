@@ -9,7 +9,7 @@
 
 #include "engine/function/derivative_check.hpp"
 
-namespace dynopt::test_support {
+namespace dynopt::testing {
 
 /// n values uniform in [lo, hi] (reproducible from `seed`).
 inline std::vector<double> randomPoint(int n, double lo, double hi, unsigned seed) {
@@ -28,4 +28,4 @@ inline void expectDerivativesOk(const PointFunction& f, const std::vector<double
   EXPECT_GT(r.checked, 0);
 }
 
-}  // namespace dynopt::test_support
+}  // namespace dynopt::testing

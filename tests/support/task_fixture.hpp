@@ -1,8 +1,8 @@
 #pragma once
 /// \file task_fixture.hpp
-/// The minimum-effort double integrator as a task file (rest to rest over 1 m in 1 s,
-/// J* = 12), and a fixture that reads tasks with `--set` overrides, builds them and solves
-/// them with the engine's components and the example plants registered.
+/// A fixture that reads tasks with `--set` overrides, builds them and solves them with the
+/// engine's components and the example plants registered, and the double-integrator task
+/// (test_files.hpp) with Hermite-Simpson.
 #include <gtest/gtest.h>
 
 #include <exception>
@@ -15,22 +15,9 @@
 #include "engine/config/task_config.hpp"
 #include "engine/study/study.hpp"
 #include "tasks/examples/register_examples.hpp"
+#include "tests/support/test_files.hpp"
 
-namespace dynopt::test_support {
-
-/// The double-integrator task: name, plant and problem (lines 1-8), then `tail` (the
-/// transcription, solver and output lines of the caller).
-inline std::string doubleIntegratorTask(const std::string& tail) {
-  return "name: di\n"
-         "plant: { type: double_integrator }\n"
-         "problem:\n"
-         "  time: { initial: 0.0, final: 1.0 }\n"
-         "  initial: { x: 0.0, v: 0.0 }\n"
-         "  final: { x: 1.0, v: 0.0 }\n"
-         "  costs:\n"
-         "    - { type: control_effort, weight: 1.0 }\n" +
-         tail;
-}
+namespace dynopt::testing {
 
 /// Hermite-Simpson with 10 intervals (exact for the cubic optimum) and tight tolerances.
 inline const std::string& doubleIntegratorHs() {
@@ -70,4 +57,4 @@ class TaskFixture : public ::testing::Test {
   RegistrySet reg;
 };
 
-}  // namespace dynopt::test_support
+}  // namespace dynopt::testing

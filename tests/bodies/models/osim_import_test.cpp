@@ -22,10 +22,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-using test_support::kGait10;
-using test_support::kGait2354;
-using test_support::kJumper;
-using test_support::kModels;
+using testing::kGait10;
+using testing::kGait2354;
+using testing::kJumper;
+using testing::kModels;
 
 bool isTrunk(const std::string& n) {
   return n.rfind("ercspn", 0) == 0 || n.rfind("intobl", 0) == 0 || n.rfind("extobl", 0) == 0;

@@ -13,11 +13,11 @@
 #include "tests/support/task_fixture.hpp"
 
 using namespace dynopt;
-using dynopt::test_support::TaskFixture;
+using dynopt::testing::TaskFixture;
 
 namespace {
 
-const std::string& kDi = dynopt::test_support::doubleIntegratorHs();
+const std::string& kDi = dynopt::testing::doubleIntegratorHs();
 
 class GoalsTest : public TaskFixture {
  protected:

@@ -14,10 +14,10 @@
 #include "engine/config/task_config.hpp"
 #include "tasks/examples/register_examples.hpp"
 #include "tests/support/task_fixture.hpp"
-#include "tests/support/temp_dir.hpp"
+#include "tests/support/test_files.hpp"
 
 using namespace dynopt;
-using dynopt::test_support::TempDir;
+using dynopt::testing::TempDir;
 namespace fs = std::filesystem;
 
 namespace {
@@ -103,7 +103,7 @@ class Registries : public ::testing::Test {
 };
 
 const std::string kTask =
-    test_support::doubleIntegratorTask("transcription: { type: trapezoidal, intervals: 20 }\n");
+    dynopt::testing::doubleIntegratorTask("transcription: { type: trapezoidal, intervals: 20 }\n");
 
 }  // namespace
 

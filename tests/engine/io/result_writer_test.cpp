@@ -8,10 +8,10 @@
 #include <fstream>
 
 #include "engine/core/error.hpp"
-#include "tests/support/temp_dir.hpp"
+#include "tests/support/test_files.hpp"
 
 using namespace dynopt;
-using dynopt::test_support::TempDir;
+using dynopt::testing::TempDir;
 namespace fs = std::filesystem;
 
 TEST(ResultFolder, AtomicNeverOverwritesUnlessForced) {

@@ -9,8 +9,8 @@
 #include "tests/support/point_checks.hpp"
 
 using namespace dynopt;
-using dynopt::test_support::expectDerivativesOk;
-using dynopt::test_support::randomPoint;
+using dynopt::testing::expectDerivativesOk;
+using dynopt::testing::randomPoint;
 
 TEST(OcpFunctions, DerivativesMatchFiniteDifferences) {
   const int n = 6;

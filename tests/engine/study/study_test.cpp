@@ -9,17 +9,17 @@
 #include <fstream>
 
 #include "tests/support/task_fixture.hpp"
-#include "tests/support/temp_dir.hpp"
+#include "tests/support/test_files.hpp"
 
 using namespace dynopt;
-using dynopt::test_support::TempDir;
+using dynopt::testing::TempDir;
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string& kDi = dynopt::test_support::doubleIntegratorHs();
+const std::string& kDi = dynopt::testing::doubleIntegratorHs();
 
-class StudyTest : public dynopt::test_support::TaskFixture {};
+class StudyTest : public dynopt::testing::TaskFixture {};
 
 }  // namespace
 

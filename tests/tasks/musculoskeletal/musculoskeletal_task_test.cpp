@@ -24,17 +24,17 @@
 #include "tasks/musculoskeletal/register_musculoskeletal.hpp"
 #include "tasks/musculoskeletal/static_equilibrium.hpp"
 #include "tests/support/model_files.hpp"
-#include "tests/support/temp_dir.hpp"
+#include "tests/support/test_files.hpp"
 
 using namespace dynopt;
 using namespace dynopt::tasks;
-using dynopt::test_support::TempDir;
+using dynopt::testing::TempDir;
 namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path& kFull = test_support::kFullBodyModel;
-const fs::path& kPlanar = test_support::kPlanarModel;
+const fs::path& kFull = dynopt::testing::kFullBodyModel;
+const fs::path& kPlanar = dynopt::testing::kPlanarModel;
 
 /// Setups are loaded once per model and option set (the YAML parse and hash checks take a
 /// moment for the full body).
@@ -261,6 +261,44 @@ TEST_F(MusculoskeletalTask, BadInputFailsAtTheKey) {
   EXPECT_EQ(e.rfind((d.path / "bad_model.yaml").string() + ":3:5: bodies[0]", 0), 0u) << e;
 }
 
+TEST_F(MusculoskeletalTask, PlantOptionsAreOneDefinition) {
+  // the task keys besides `model` are bodies::MusculoskeletalPlantOptions' own visit, in order
+  const SchemaRows rows = schemaOf<MusculoskeletalPlantConfig>();
+  const SchemaRows opts = schemaOf<bodies::MusculoskeletalPlantOptions>();
+  ASSERT_EQ(rows.size(), opts.size() + 1);
+  EXPECT_EQ(rows[0].key, "model");
+  for (size_t i = 0; i < opts.size(); ++i) {
+    EXPECT_EQ(rows[i + 1].key, opts[i].key);
+    EXPECT_FALSE(opts[i].unit.empty()) << opts[i].key;
+  }
+  EXPECT_EQ(MusculoskeletalPlantConfig{}.options(), bodies::MusculoskeletalPlantOptions{});
+  // metabolic_model is an enum, read and written by name ("" = the model file's setting)
+  REQUIRE_MODEL(kPlanar);
+  TempDir d;
+  for (const std::string name : {"umberger2003", "bhargava2004", "\"\""}) {
+    const LoadedTask t = task(taskText(kPlanar.string(), "  metabolic_model: " + name +
+                                                             "\n  min_excitation: 0.02\n"),
+                              d.path / "task.yaml");
+    const auto& pc = t.config.plant.as<MusculoskeletalPlantConfig>();
+    EXPECT_EQ(pc.metabolic_model, name == "umberger2003"   ? bodies::MetabolicModel::Umberger2003
+                                  : name == "bhargava2004" ? bodies::MetabolicModel::Bhargava2004
+                                                           : bodies::MetabolicModel::ModelFile);
+    EXPECT_EQ(pc.options().min_excitation, 0.02);
+    const ConfigNode written = writeStruct(pc);
+    EXPECT_EQ(written.find("metabolic_model")->scalar(), name == "\"\"" ? "" : name);
+    MusculoskeletalPlantConfig back;
+    ReadContext ctx;
+    readStruct(written, back, "plant", ctx);
+    EXPECT_EQ(back, pc);
+    Study s(t, reg, [](const std::string&) {});
+    // the planar model file's own setting is bhargava2004
+    EXPECT_NE(s.describe().find(name == "umberger2003" ? "metabolics umberger2003"
+                                                       : "metabolics bhargava2004"),
+              std::string::npos)
+        << s.describe();
+  }
+}
+
 TEST_F(MusculoskeletalTask, RigidTendonsOption) {
   REQUIRE_MODEL(kPlanar);
   TempDir d;
@@ -320,9 +358,21 @@ TEST(MusculoskeletalModels, FullBodyDynamicsJacobianMatchesFiniteDifferences) {
 TEST(MusculoskeletalModels, FullBodyOutputsJacobianMatchesFiniteDifferences) {
   REQUIRE_MODEL(kFull);
   const auto& s = setupOf(kFull, "*", 50.0, 1.0, 0.01);
+  // with the jump's apex height and the walk's foot separations
   const auto f = s.plant->outputs({"metabolic_rate", "grf/total/y", "grf/right/x", "com/y",
-                                   "muscle_force/soleus_r", "metabolic_rate/med_gas_l"});
+                                   "muscle_force/soleus_r", "metabolic_rate/med_gas_l",
+                                   "com/apex_height", "separation/calcn_r/calcn_l",
+                                   "separation/toes_r/toes_l"});
   const auto w = standingPoint(s, 3);
+  std::vector<double> y(f->numOutputs());
+  auto ws = f->createWorkspace();
+  f->eval(ws.get(), w.data(), y.data());
+  EXPECT_GT(y[6], y[3]);  // the apex is at or above the mass centre
+  // standing: the right foot on the +z side, its heel and toes about a hip width from the left
+  EXPECT_GT(y[7], 0.1);
+  EXPECT_LT(y[7], 0.3);
+  EXPECT_GT(y[8], 0.1);
+  EXPECT_LT(y[8], 0.4);
   const DerivativeReport r = checkJacobian4(*f, w);
   std::cout << "[ jacobian ] full-body outputs: " << r.checked << " entries, max relative error "
             << r.max_error << "\n";
