@@ -30,6 +30,7 @@
 #include "bodies/models/osim_import.hpp"
 #include "tasks/musculoskeletal/musculoskeletal_setup.hpp"
 #include "tasks/musculoskeletal/simulate.hpp"
+#include "tasks/musculoskeletal/equilibrium.hpp"
 #include "speech/jaw/speech_metrics.hpp"
 #include "tasks/register/register_all.hpp"
 
@@ -52,6 +53,7 @@ const char* const kUsage =
     "                      control_effort, a kind such as cost, or 'task' for the file layout)\n"
     "  sweep SWEEP.yaml    solve a task over a grid of --set values in parallel processes\n"
     "  simulate MODEL.yaml forward-simulate a model with given excitations (CVODES)\n"
+    "  equilibrium MODEL.yaml  static start state (pose + minimal activations) as a task fragment\n"
     "  import-osim IN.osim convert an OpenSim model to a dynopt model file\n"
     "  speech metrics DIR  post-process jaw-cycle results (speech_metrics.json, speech/README.md)\n"
     "\n"
@@ -264,6 +266,7 @@ int cmdCheck(const std::vector<std::string>& args) {
   const dynopt::LoadedTask task = dynopt::loadTask(t.file, t.sets, reg);
   dynopt::Study study(task, reg);
   std::cout << study.describe();
+  std::cout << study.guessViolations();
   if (t.check_derivatives) {
     const auto r = study.checkDerivatives();
     std::cout << "derivative check: max relative error " << r.max_error << " ("
@@ -368,6 +371,7 @@ int main(int argc, char** argv) {
       installInterruptHandler();
       return dynopt::tasks::simulateMain(rest);
     }
+    if (cmd == "equilibrium") return dynopt::tasks::equilibriumMain(rest);
     if (cmd == "sweep") {
       std::error_code ec;
       const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
@@ -375,7 +379,7 @@ int main(int argc, char** argv) {
     }
     throw InputError("unknown command '" + cmd + "'" +
                      dynopt::didYouMean(cmd, {"run", "check", "describe", "sweep", "simulate",
-                                              "import-osim", "speech"}) +
+                                              "import-osim", "speech", "equilibrium"}) +
                      " (dynopt --help lists the commands)");
   } catch (const dynopt::ConfigError& e) {
     std::cerr << e.what() << "\n";

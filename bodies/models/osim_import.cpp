@@ -1,6 +1,7 @@
 /// \file osim_import.cpp
 /// OpenSim 4 XML importer (see osim_import.hpp).
 #include "bodies/models/osim_import.hpp"
+#include "bodies/models/passive_moments.hpp"
 
 #include <tinyxml2.h>
 
@@ -749,13 +750,16 @@ int importOsimMain(int argc, char** argv) {
   const char* usage =
       "usage: dynopt import-osim IN.osim -o OUT.yaml [--add-foot-contacts] "
       "[--contacts-from OTHER.osim] [--fit-range-deg GLOB=MIN,MAX ...] [--fit-range GLOB=MIN,MAX "
-      "...] [--fit-target FRACTION] [--no-fit]\n"
+      "...] [--fit-target FRACTION] [--passive-moments SET] [--no-fit]\n"
       "  --fit-target: the path surrogates' validation error must stay below FRACTION x the\n"
-      "  fit tolerance (path_fitting.target_fraction, default 0.5; in (0, 1])\n";
+      "  fit tolerance (path_fitting.target_fraction, default 0.5; in (0, 1])\n"
+      "  --passive-moments: add published passive joint moments as coordinate_limits\n"
+      "  (SET: anderson1999, the Anderson & Pandy model's; see passive_moments.hpp)\n";
   std::string in, out, contacts_from;
   std::vector<std::pair<std::string, bool>> fit_ranges;  // (text, degrees)
   bool add_feet = false, fit = true;
   std::string fit_target;  // as given (recorded in the file's provenance line)
+  std::string passive;     // passive-moment set, "" = none
   int i = 1;
   if (i < argc && std::string(argv[i]) == "import-osim") ++i;
   for (; i < argc; ++i) {
@@ -793,6 +797,17 @@ int importOsimMain(int argc, char** argv) {
                   << "': expected a number in (0, 1]\n";
         return 2;
       }
+    } else if (a == "--passive-moments") {
+      if (++i >= argc) {
+        std::cerr << usage;
+        return 2;
+      }
+      passive = argv[i];
+      if (passive != "anderson1999") {
+        std::cerr << "import-osim: --passive-moments '" << passive
+                  << "': unknown set; expected anderson1999\n";
+        return 2;
+      }
     } else if (a == "--no-fit") {
       fit = false;
     } else if (a == "-h" || a == "--help") {
@@ -826,6 +841,7 @@ int importOsimMain(int argc, char** argv) {
       cmd += " --fit-target " + fit_target;
       d.path_fitting.target_fraction = std::strtod(fit_target.c_str(), nullptr);
     }
+    if (!passive.empty()) cmd += " --passive-moments " + passive;
     applyFitRanges(d, fit_ranges);
     d.notes.push_back("Converted from the OpenSim model " + fs::path(in).filename().string() +
                       " (opensim-org/opensim-models, CC BY 3.0) with: " + cmd);
@@ -849,6 +865,7 @@ int importOsimMain(int argc, char** argv) {
                         fs::path(contacts_from).filename().string() +
                         " (converted to exponent 1.5, see osim_import.hpp).");
     }
+    if (!passive.empty()) d.notes.push_back(addPassiveJointMoments(d, passive));
     if (!d.muscles.empty()) {
       std::set<std::string> seen;
       std::string st = "Slow-twitch fibre fractions (dimensionless): ";

@@ -17,13 +17,23 @@
 #   --contacts-from DynamicJumperModel.osim --fit-range-deg hip_flexion_?=-30,90 --fit-range-deg
 #   hip_adduction_?=-50,30 --fit-range-deg hip_rotation_?=-45,45 --fit-range-deg
 #   lumbar_extension=-75,25 --fit-range-deg lumbar_bending=-45,45 --fit-range-deg
-#   lumbar_rotation=-45,45 --fit-target 0.8
+#   lumbar_rotation=-45,45 --fit-target 0.8 --passive-moments anderson1999
 # Note: Changes from the original: dynopt YAML format; CustomJoint axes as
 #   translations-then-rotations primitives; SimmSpline functions as natural cubic splines through
 #   the same knots; slow-twitch fractions and specific tension added; polynomial path surrogates
 #   fitted; Thelen/Millard curve shapes not kept (dynopt uses De Groote 2016 curves).
 # Note: Contact spheres and Hunt-Crossley parameters from DynamicJumperModel.osim (converted to
 #   exponent 1.5, see osim_import.hpp).
+# Note: Passive joint moments (coordinate_limits, two entries per coordinate: upper and lower
+#   exponential limit springs): Anderson F.C. (1999) A dynamic optimization solution for a complete
+#   cycle of normal gait, PhD thesis, University of Texas at Austin, table G.2 and eq. 4.4, M = k1
+#   exp(k2 (q - th2)) + k3 exp(k4 (q - th1)), as tabulated in OpenSim conventions by Falisse A. et
+#   al. (2019) J R Soc Interface 16:20190402, with their damping 0.1 N m s/rad; metatarsophalangeal
+#   joints also a linear spring of 25 N m/rad about 0 with 2 N m s/rad damping (Falisse A.,
+#   Afschrift M., De Groote F. (2022) PLoS ONE 17:e0256311). Coordinates: hip_flexion_r,
+#   hip_adduction_r, hip_rotation_r, knee_angle_r, ankle_angle_r, subtalar_angle_r, mtp_angle_r,
+#   hip_flexion_l, hip_adduction_l, hip_rotation_l, knee_angle_l, ankle_angle_l, subtalar_angle_l,
+#   mtp_angle_l, lumbar_extension, lumbar_bending, lumbar_rotation.
 # Note: Slow-twitch fibre fractions (dimensionless): glut_med1 0.55 (Johnson et al. 1973 via Uchida
 #   et al. 2016); glut_med2 0.55 (Johnson et al. 1973 via Uchida et al. 2016); glut_med3 0.55
 #   (Johnson et al. 1973 via Uchida et al. 2016); bifemlh 0.4867 (estimate: mean of semimem 0.4925,
@@ -52,7 +62,7 @@
 # geometry or path_fitting no longer matches its geometry_hash.
 name: "3DGaitModel2354"
 credit: "Delp S.L., Loan J.P., Hoy M.G., Zajac F.E., Topp E.L., Rosen J.M., Thelen D.G., Anderson F.C., Seth A. Notes: 3D, 23 DOF gait model created by D.G. Thelen, Univ. of Wisconsin-Madison, and Ajay Seth, Frank C. Anderson, and Scott L. Delp, Stanford University. Lower extremity joint defintions based on Delp et al. (1990). Low back joint and anthropometry based on Anderson and Pandy (1999, 2001). Planar knee model of Yamaguchi and Zajac (1989). Seth replaced tibia translation constraints with a CustomJoint for the knee and removed the patella to eliminate all kinematic constraints; insertions of the quadrucepts are handled with moving points in the tibia frame as defined by Delp 1990. Number of muscles was reduced by Anderson to improve simulation speed for demonstrations and is not intended to be used in research. License: Creative Commons (CCBY 3.0). You are free to distribute, remix, tweak, and build upon this work, even commercially, as long as you credit us for the original creation. http://creativecommons.org/licenses/by/3.0/ More Information: http://simtk-confluence.stanford.edu:8080/display/OpenSim/Gait+2392+and+2354+Models"
-notes: ["Converted from the OpenSim model gait2354_simbody.osim (opensim-org/opensim-models, CC BY 3.0) with: dynopt import-osim gait2354_simbody.osim -o fullbody_23dof_54mus.yaml --contacts-from DynamicJumperModel.osim --fit-range-deg hip_flexion_?=-30,90 --fit-range-deg hip_adduction_?=-50,30 --fit-range-deg hip_rotation_?=-45,45 --fit-range-deg lumbar_extension=-75,25 --fit-range-deg lumbar_bending=-45,45 --fit-range-deg lumbar_rotation=-45,45 --fit-target 0.8", "Changes from the original: dynopt YAML format; CustomJoint axes as translations-then-rotations primitives; SimmSpline functions as natural cubic splines through the same knots; slow-twitch fractions and specific tension added; polynomial path surrogates fitted; Thelen/Millard curve shapes not kept (dynopt uses De Groote 2016 curves).", "Contact spheres and Hunt-Crossley parameters from DynamicJumperModel.osim (converted to exponent 1.5, see osim_import.hpp).", "Slow-twitch fibre fractions (dimensionless): glut_med1 0.55 (Johnson et al. 1973 via Uchida et al. 2016); glut_med2 0.55 (Johnson et al. 1973 via Uchida et al. 2016); glut_med3 0.55 (Johnson et al. 1973 via Uchida et al. 2016); bifemlh 0.4867 (estimate: mean of semimem 0.4925, semiten 0.425, bifemlh 0.5425 (Uchida et al. 2016) for the lumped hamstrings); bifemsh 0.529 (Johnson et al. 1973 via Uchida et al. 2016); sar 0.5 (estimate: no fibre-type data, 0.5); add_mag2 0.5173 (estimate: mean of add_mag 0.552, add_long 0.5, add_brev 0.5 (Uchida et al. 2016) for the lumped adductors); tfl 0.5 (estimate: no fibre-type data, 0.5); pect 0.5 (estimate: no fibre-type data, 0.5); grac 0.5 (estimate: no fibre-type data, 0.5); glut_max1 0.55 (Johnson et al. 1973 via Uchida et al. 2016); glut_max2 0.55 (Johnson et al. 1973 via Uchida et al. 2016); glut_max3 0.55 (Johnson et al. 1973 via Uchida et al. 2016); iliacus 0.5 (estimate: no fibre-type data, 0.5); psoas 0.5 (estimate: no fibre-type data, 0.5); quad_fem 0.5 (estimate: no fibre-type data, 0.5); gem 0.5 (estimate: no fibre-type data, 0.5); peri 0.5 (estimate: no fibre-type data, 0.5); rect_fem 0.3865 (Johnson et al. 1973 via Uchida et al. 2016); vas_int 0.5003 (estimate: mean of vas_med 0.503, vas_int 0.543, vas_lat 0.455 (Uchida et al. 2016) for the lumped vasti); med_gas 0.5365 (estimate: mean of med_gas 0.566, lat_gas 0.507 (Uchida et al. 2016) for both gastrocnemii); soleus 0.803 (Johnson et al. 1973 via Uchida et al. 2016); tib_post 0.6 (Uchida et al. 2016 (deep plantar flexors)); tib_ant 0.7375 (estimate: mean of tib_ant 0.70, ext_dig, ext_hal, per_tert 0.75 (Uchida et al. 2016) for the lumped dorsiflexors); ercspn 0.6 (Johnson et al. 1973 via Uchida et al. 2016); intobl 0.56 (Johnson et al. 1973 via Uchida et al. 2016); extobl 0.58 (Johnson et al. 1973 via Uchida et al. 2016). Johnson M.A., Polgar J., Weightman D., Appleton D. (1973) J Neurol Sci 18:111-129; Uchida T.K., Hicks J.L., Dembia C.L., Delp S.L. (2016) PLoS ONE 11:e0150378. Specific tension 0.25 MPa for all muscles (Umberger et al. 2003)."]
+notes: ["Converted from the OpenSim model gait2354_simbody.osim (opensim-org/opensim-models, CC BY 3.0) with: dynopt import-osim gait2354_simbody.osim -o fullbody_23dof_54mus.yaml --contacts-from DynamicJumperModel.osim --fit-range-deg hip_flexion_?=-30,90 --fit-range-deg hip_adduction_?=-50,30 --fit-range-deg hip_rotation_?=-45,45 --fit-range-deg lumbar_extension=-75,25 --fit-range-deg lumbar_bending=-45,45 --fit-range-deg lumbar_rotation=-45,45 --fit-target 0.8 --passive-moments anderson1999", "Changes from the original: dynopt YAML format; CustomJoint axes as translations-then-rotations primitives; SimmSpline functions as natural cubic splines through the same knots; slow-twitch fractions and specific tension added; polynomial path surrogates fitted; Thelen/Millard curve shapes not kept (dynopt uses De Groote 2016 curves).", "Contact spheres and Hunt-Crossley parameters from DynamicJumperModel.osim (converted to exponent 1.5, see osim_import.hpp).", "Passive joint moments (coordinate_limits, two entries per coordinate: upper and lower exponential limit springs): Anderson F.C. (1999) A dynamic optimization solution for a complete cycle of normal gait, PhD thesis, University of Texas at Austin, table G.2 and eq. 4.4, M = k1 exp(k2 (q - th2)) + k3 exp(k4 (q - th1)), as tabulated in OpenSim conventions by Falisse A. et al. (2019) J R Soc Interface 16:20190402, with their damping 0.1 N m s/rad; metatarsophalangeal joints also a linear spring of 25 N m/rad about 0 with 2 N m s/rad damping (Falisse A., Afschrift M., De Groote F. (2022) PLoS ONE 17:e0256311). Coordinates: hip_flexion_r, hip_adduction_r, hip_rotation_r, knee_angle_r, ankle_angle_r, subtalar_angle_r, mtp_angle_r, hip_flexion_l, hip_adduction_l, hip_rotation_l, knee_angle_l, ankle_angle_l, subtalar_angle_l, mtp_angle_l, lumbar_extension, lumbar_bending, lumbar_rotation.", "Slow-twitch fibre fractions (dimensionless): glut_med1 0.55 (Johnson et al. 1973 via Uchida et al. 2016); glut_med2 0.55 (Johnson et al. 1973 via Uchida et al. 2016); glut_med3 0.55 (Johnson et al. 1973 via Uchida et al. 2016); bifemlh 0.4867 (estimate: mean of semimem 0.4925, semiten 0.425, bifemlh 0.5425 (Uchida et al. 2016) for the lumped hamstrings); bifemsh 0.529 (Johnson et al. 1973 via Uchida et al. 2016); sar 0.5 (estimate: no fibre-type data, 0.5); add_mag2 0.5173 (estimate: mean of add_mag 0.552, add_long 0.5, add_brev 0.5 (Uchida et al. 2016) for the lumped adductors); tfl 0.5 (estimate: no fibre-type data, 0.5); pect 0.5 (estimate: no fibre-type data, 0.5); grac 0.5 (estimate: no fibre-type data, 0.5); glut_max1 0.55 (Johnson et al. 1973 via Uchida et al. 2016); glut_max2 0.55 (Johnson et al. 1973 via Uchida et al. 2016); glut_max3 0.55 (Johnson et al. 1973 via Uchida et al. 2016); iliacus 0.5 (estimate: no fibre-type data, 0.5); psoas 0.5 (estimate: no fibre-type data, 0.5); quad_fem 0.5 (estimate: no fibre-type data, 0.5); gem 0.5 (estimate: no fibre-type data, 0.5); peri 0.5 (estimate: no fibre-type data, 0.5); rect_fem 0.3865 (Johnson et al. 1973 via Uchida et al. 2016); vas_int 0.5003 (estimate: mean of vas_med 0.503, vas_int 0.543, vas_lat 0.455 (Uchida et al. 2016) for the lumped vasti); med_gas 0.5365 (estimate: mean of med_gas 0.566, lat_gas 0.507 (Uchida et al. 2016) for both gastrocnemii); soleus 0.803 (Johnson et al. 1973 via Uchida et al. 2016); tib_post 0.6 (Uchida et al. 2016 (deep plantar flexors)); tib_ant 0.7375 (estimate: mean of tib_ant 0.70, ext_dig, ext_hal, per_tert 0.75 (Uchida et al. 2016) for the lumped dorsiflexors); ercspn 0.6 (Johnson et al. 1973 via Uchida et al. 2016); intobl 0.56 (Johnson et al. 1973 via Uchida et al. 2016); extobl 0.58 (Johnson et al. 1973 via Uchida et al. 2016). Johnson M.A., Polgar J., Weightman D., Appleton D. (1973) J Neurol Sci 18:111-129; Uchida T.K., Hicks J.L., Dembia C.L., Delp S.L. (2016) PLoS ONE 11:e0150378. Specific tension 0.25 MPa for all muscles (Umberger et al. 2003)."]
 gravity: [0, -9.80665, 0]
 bodies:
   - name: "pelvis"
@@ -1221,6 +1231,279 @@ contacts:
   - name: "l_toe"
     body: "toes_l"
     location: [0.071, 0.002, -0.014]
+coordinate_limits:
+  - coordinate: "hip_flexion_r"
+    stiffness: 0
+    damping: 0.1
+    rest: 0
+    limit_lower: -1000
+    limit_upper: 1.81
+    limit_stiffness: 2.44
+    limit_scale: 0.19801980198019803
+  - coordinate: "hip_flexion_r"
+    stiffness: 0
+    damping: 0
+    rest: 0
+    limit_lower: -0.6981
+    limit_upper: 1000
+    limit_stiffness: 1.51
+    limit_scale: 0.04570383912248629
+  - coordinate: "hip_adduction_r"
+    stiffness: 0
+    damping: 0.1
+    rest: 0
+    limit_lower: -1000
+    limit_upper: 0.5
+    limit_stiffness: 0.03
+    limit_scale: 0.06693440428380187
+  - coordinate: "hip_adduction_r"
+    stiffness: 0
+    damping: 0
+    rest: 0
+    limit_lower: -0.5
+    limit_upper: 1000
+    limit_stiffness: 0.03
+    limit_scale: 0.06693440428380187
+  - coordinate: "hip_rotation_r"
+    stiffness: 0
+    damping: 0.1
+    rest: 0
+    limit_lower: -1000
+    limit_upper: 0.92
+    limit_stiffness: 0.03
+    limit_scale: 0.06693440428380187
+  - coordinate: "hip_rotation_r"
+    stiffness: 0
+    damping: 0
+    rest: 0
+    limit_lower: -0.92
+    limit_upper: 1000
+    limit_stiffness: 0.03
+    limit_scale: 0.06693440428380187
+  - coordinate: "knee_angle_r"
+    stiffness: 0
+    damping: 0.1
+    rest: 0
+    limit_lower: -1000
+    limit_upper: 0.13
+    limit_stiffness: 6.09
+    limit_scale: 0.029463759575721865
+  - coordinate: "knee_angle_r"
+    stiffness: 0
+    damping: 0
+    rest: 0
+    limit_lower: -2.4
+    limit_upper: 1000
+    limit_stiffness: 11.03
+    limit_scale: 0.088261253309797
+  - coordinate: "ankle_angle_r"
+    stiffness: 0
+    damping: 0.1
+    rest: 0
+    limit_lower: -1000
+    limit_upper: 0.52
+    limit_stiffness: 2.03
+    limit_scale: 0.026239832065074783
+  - coordinate: "ankle_angle_r"
+    stiffness: 0
+    damping: 0
+    rest: 0
+    limit_lower: -0.74
+    limit_upper: 1000
+    limit_stiffness: 0.18
+    limit_scale: 0.08250825082508251
+  - coordinate: "subtalar_angle_r"
+    stiffness: 0
+    damping: 0.1
+    rest: 0
+    limit_lower: -1000
+    limit_upper: 0.65
+    limit_stiffness: 60.21
+    limit_scale: 0.061274509803921566
+  - coordinate: "subtalar_angle_r"
+    stiffness: 0
+    damping: 0
+    rest: 0
+    limit_lower: -0.65
+    limit_upper: 1000
+    limit_stiffness: 60.21
+    limit_scale: 0.061274509803921566
+  - coordinate: "mtp_angle_r"
+    stiffness: 25
+    damping: 2
+    rest: 0
+    limit_lower: -1000
+    limit_upper: 1.1344640137963142
+    limit_stiffness: 0.9
+    limit_scale: 0.06724949562878278
+  - coordinate: "mtp_angle_r"
+    stiffness: 0
+    damping: 0
+    rest: 0
+    limit_lower: 0
+    limit_upper: 1000
+    limit_stiffness: 0.18
+    limit_scale: 0.014269406392694065
+  - coordinate: "hip_flexion_l"
+    stiffness: 0
+    damping: 0.1
+    rest: 0
+    limit_lower: -1000
+    limit_upper: 1.81
+    limit_stiffness: 2.44
+    limit_scale: 0.19801980198019803
+  - coordinate: "hip_flexion_l"
+    stiffness: 0
+    damping: 0
+    rest: 0
+    limit_lower: -0.6981
+    limit_upper: 1000
+    limit_stiffness: 1.51
+    limit_scale: 0.04570383912248629
+  - coordinate: "hip_adduction_l"
+    stiffness: 0
+    damping: 0.1
+    rest: 0
+    limit_lower: -1000
+    limit_upper: 0.5
+    limit_stiffness: 0.03
+    limit_scale: 0.06693440428380187
+  - coordinate: "hip_adduction_l"
+    stiffness: 0
+    damping: 0
+    rest: 0
+    limit_lower: -0.5
+    limit_upper: 1000
+    limit_stiffness: 0.03
+    limit_scale: 0.06693440428380187
+  - coordinate: "hip_rotation_l"
+    stiffness: 0
+    damping: 0.1
+    rest: 0
+    limit_lower: -1000
+    limit_upper: 0.92
+    limit_stiffness: 0.03
+    limit_scale: 0.06693440428380187
+  - coordinate: "hip_rotation_l"
+    stiffness: 0
+    damping: 0
+    rest: 0
+    limit_lower: -0.92
+    limit_upper: 1000
+    limit_stiffness: 0.03
+    limit_scale: 0.06693440428380187
+  - coordinate: "knee_angle_l"
+    stiffness: 0
+    damping: 0.1
+    rest: 0
+    limit_lower: -1000
+    limit_upper: 0.13
+    limit_stiffness: 6.09
+    limit_scale: 0.029463759575721865
+  - coordinate: "knee_angle_l"
+    stiffness: 0
+    damping: 0
+    rest: 0
+    limit_lower: -2.4
+    limit_upper: 1000
+    limit_stiffness: 11.03
+    limit_scale: 0.088261253309797
+  - coordinate: "ankle_angle_l"
+    stiffness: 0
+    damping: 0.1
+    rest: 0
+    limit_lower: -1000
+    limit_upper: 0.52
+    limit_stiffness: 2.03
+    limit_scale: 0.026239832065074783
+  - coordinate: "ankle_angle_l"
+    stiffness: 0
+    damping: 0
+    rest: 0
+    limit_lower: -0.74
+    limit_upper: 1000
+    limit_stiffness: 0.18
+    limit_scale: 0.08250825082508251
+  - coordinate: "subtalar_angle_l"
+    stiffness: 0
+    damping: 0.1
+    rest: 0
+    limit_lower: -1000
+    limit_upper: 0.65
+    limit_stiffness: 60.21
+    limit_scale: 0.061274509803921566
+  - coordinate: "subtalar_angle_l"
+    stiffness: 0
+    damping: 0
+    rest: 0
+    limit_lower: -0.65
+    limit_upper: 1000
+    limit_stiffness: 60.21
+    limit_scale: 0.061274509803921566
+  - coordinate: "mtp_angle_l"
+    stiffness: 25
+    damping: 2
+    rest: 0
+    limit_lower: -1000
+    limit_upper: 1.1344640137963142
+    limit_stiffness: 0.9
+    limit_scale: 0.06724949562878278
+  - coordinate: "mtp_angle_l"
+    stiffness: 0
+    damping: 0
+    rest: 0
+    limit_lower: 0
+    limit_upper: 1000
+    limit_stiffness: 0.18
+    limit_scale: 0.014269406392694065
+  - coordinate: "lumbar_extension"
+    stiffness: 0
+    damping: 0.1
+    rest: 0
+    limit_lower: -1000
+    limit_upper: 0.17
+    limit_stiffness: 0.35
+    limit_scale: 0.032552083333333336
+  - coordinate: "lumbar_extension"
+    stiffness: 0
+    damping: 0
+    rest: 0
+    limit_lower: -0.5235987755982988
+    limit_upper: 1000
+    limit_stiffness: 0.25
+    limit_scale: 0.049115913555992145
+  - coordinate: "lumbar_bending"
+    stiffness: 0
+    damping: 0.1
+    rest: 0
+    limit_lower: -1000
+    limit_upper: 0.3490658503988659
+    limit_stiffness: 0.25
+    limit_scale: 0.049115913555992145
+  - coordinate: "lumbar_bending"
+    stiffness: 0
+    damping: 0
+    rest: 0
+    limit_lower: -0.3490658503988659
+    limit_upper: 1000
+    limit_stiffness: 0.25
+    limit_scale: 0.049115913555992145
+  - coordinate: "lumbar_rotation"
+    stiffness: 0
+    damping: 0.1
+    rest: 0
+    limit_lower: -1000
+    limit_upper: 0.3490658503988659
+    limit_stiffness: 0.25
+    limit_scale: 0.049115913555992145
+  - coordinate: "lumbar_rotation"
+    stiffness: 0
+    damping: 0
+    rest: 0
+    limit_lower: -0.3490658503988659
+    limit_upper: 1000
+    limit_stiffness: 0.25
+    limit_scale: 0.049115913555992145
 metabolics:
   model: "bhargava2004"
   basal_rate: 1.2

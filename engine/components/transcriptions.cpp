@@ -116,6 +116,7 @@ IpoptOptions IpoptConfig::options() const {
   o.mumps_scaling = mumps_scaling;
   o.mumps_pivot_order = mumps_pivot_order;
   o.limited_memory_max_history = limited_memory_max_history;
+  o.finite_difference_hessian = finite_difference_hessian;
   for (const auto& [k, v] : ipopt.items) o.extra[k] = v;
   return o;
 }

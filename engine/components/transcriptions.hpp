@@ -116,6 +116,7 @@ struct IpoptConfig {
   int mumps_scaling = 0;
   int mumps_pivot_order = 7;
   int limited_memory_max_history = 6;
+  bool finite_difference_hessian = false;
   int print_level = 0;
   bool progress = true;
   double max_wall_time = 0.0;
@@ -143,6 +144,10 @@ struct IpoptConfig {
     v("mumps_pivot_order", mumps_pivot_order, "-", "MUMPS pivot order", {.min = 0, .max = 7});
     v("limited_memory_max_history", limited_memory_max_history, "-",
       "L-BFGS history (hessian: limited_memory)", {.min = 0});
+    v("finite_difference_hessian", finite_difference_hessian, "-",
+      "with hessian: exact, give plant functions that have no exact second derivatives (e.g. "
+      "the musculoskeletal plant) a Hessian by forward differences of their exact Jacobians "
+      "(one Jacobian evaluation per group of inputs that share no output)");
     v("print_level", print_level, "-", "Ipopt's own console output", {.min = 0, .max = 12});
     v("progress", progress, "-", "one progress line per iteration on stderr");
     v("max_wall_time", max_wall_time, "s", "stop after this wall time (0 = no limit)",

@@ -37,6 +37,10 @@ struct IpoptOptions {
   int mumps_scaling = 0;
   int mumps_pivot_order = 7;
   int limited_memory_max_history = 6;
+  /// With hessian Exact: point functions without exact second derivatives get a
+  /// finite-difference Hessian of their exact Jacobians (engine/function/fd_hessian.hpp); the
+  /// solver itself does not use it, the Study wraps the plant (FiniteDifferenceHessianPlant).
+  bool finite_difference_hessian = false;
   /// Any other Ipopt option, passed through (values as written: integers, reals or strings).
   std::map<std::string, std::string> extra;
 };

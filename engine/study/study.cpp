@@ -1,5 +1,6 @@
 #include "engine/study/study.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -8,6 +9,7 @@
 
 #include "engine/config/config_node.hpp"
 #include "engine/core/timer.hpp"
+#include "engine/ocp/fd_hessian_plant.hpp"
 #include "engine/io/result_writer.hpp"
 #include "engine/io/table_io.hpp"
 
@@ -79,6 +81,17 @@ void Study::buildProblem(const RegistrySet& reg) {
   pctx.base_dir = task_.file.has_parent_path() ? task_.file.parent_path() : fs::path(".");
   plant_ = reg.get<PlantPtr, PlantContext>().build(c.plant, pctx, &m, "plant");
   if (!plant_) throw InternalError("plant builder returned nothing");
+
+  // solver options first: the plant's Hessians and the transcription depend on the Hessian mode
+  SolverContext sctx;
+  sctx.marks = &m;
+  sctx.path = "solver";
+  ipopt_ = reg.get<IpoptOptions, SolverContext>().build(c.solver, sctx, &m, "solver");
+  if (ipopt_.finite_difference_hessian) {
+    if (ipopt_.hessian != HessianMode::Exact)
+      m.fail("solver.finite_difference_hessian", "needs solver.hessian: exact");
+    plant_ = std::make_shared<FiniteDifferenceHessianPlant>(plant_);
+  }
 
   ProblemBuilder b(plant_);
   b.setTime(c.problem.time.spec());
@@ -152,12 +165,6 @@ void Study::buildProblem(const RegistrySet& reg) {
     b.addPointConstraint(std::move(points[i]));
   }
   problem_ = located(m, "problem", [&] { return b.build(); });
-
-  // solver options first: the transcription needs to know the Hessian mode
-  SolverContext sctx;
-  sctx.marks = &m;
-  sctx.path = "solver";
-  ipopt_ = reg.get<IpoptOptions, SolverContext>().build(c.solver, sctx, &m, "solver");
 
   TranscriptionContext tctx;
   tctx.marks = &m;
@@ -312,6 +319,38 @@ std::string Study::describe() const {
   os << "NLP: " << s.variables << " variables, " << s.constraints << " constraints, "
      << s.jacobian_nonzeros << " Jacobian non-zeros, " << s.hessian_nonzeros
      << " Hessian non-zeros\n";
+  return os.str();
+}
+
+std::string Study::guessViolations(int top) {
+  Nlp& nlp = transcription_->nlp();
+  const int n = nlp.numVariables(), m = nlp.numConstraints();
+  std::vector<double> z(n), zl(n), zu(n), gl(m), gu(m), g(m);
+  nlp.startPoint(z.data());
+  nlp.bounds(zl.data(), zu.data(), gl.data(), gu.data());
+  if (m) nlp.constraints(z.data(), g.data());
+  std::vector<std::pair<double, int>> rows, vars;
+  for (int i = 0; i < m; ++i) {
+    const double v = std::max(gl[i] - g[i], g[i] - gu[i]);
+    if (v > 0.0) rows.emplace_back(v, i);
+  }
+  for (int j = 0; j < n; ++j) {
+    const double v = std::max(zl[j] - z[j], z[j] - zu[j]);
+    if (v > 0.0) vars.emplace_back(v, j);
+  }
+  const auto byViolation = [](const auto& a, const auto& b) { return a.first > b.first; };
+  std::sort(rows.begin(), rows.end(), byViolation);
+  std::sort(vars.begin(), vars.end(), byViolation);
+  std::ostringstream os;
+  os << "guess: " << rows.size() << " of " << m << " constraints violated";
+  if (!rows.empty()) os << ", largest " << formatNumber(rows.front().first);
+  os << "; " << vars.size() << " variables outside their bounds\n";
+  for (size_t k = 0; k < rows.size() && static_cast<int>(k) < top; ++k)
+    os << "  " << nlp.constraintName(rows[k].second) << ": violated by "
+       << formatNumber(rows[k].first) << "\n";
+  for (size_t k = 0; k < vars.size() && static_cast<int>(k) < top; ++k)
+    os << "  " << nlp.variableName(vars[k].second) << ": outside its bounds by "
+       << formatNumber(vars[k].first) << "\n";
   return os.str();
 }
 

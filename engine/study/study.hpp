@@ -45,6 +45,10 @@ class Study {
   /// transcription layout, solver.
   std::string describe() const;
 
+  /// The initial guess's largest constraint and bound violations (NLP units: defects are
+  /// scaled by their state's scale), `top` of each, as report lines for `dynopt check`.
+  std::string guessViolations(int top = 5);
+
   /// Compares the NLP's derivatives with central finite differences at the start point.
   DerivativeReport checkDerivatives();
 

@@ -27,24 +27,32 @@ std::vector<double> clearances(const MusculoskeletalSetup& s, const Eigen::Vecto
 
 class StaticNlp final : public Nlp {
  public:
-  StaticNlp(const MusculoskeletalSetup& s, double activation, double pose_weight,
-            Eigen::VectorXd q_ref, Eigen::MatrixXd M0)
+  /// Unknowns z = [q (nq), F~T (ne), reserves (nr), a (nm, free activations only)].
+  StaticNlp(const MusculoskeletalSetup& s, const StaticEquilibriumOptions& o, double activation,
+            Eigen::VectorXd q_ref, Eigen::VectorXd wq, Eigen::MatrixXd M0)
       : s_(s), p_(*s.plant), f_(p_.dynamics()), ws_(f_->createWorkspace()),
         nq_(p_.numCoordinates()), nm_(p_.numMuscles()), nr_(p_.numControls() - nm_),
-        nx_(p_.numStates()), ne_(nx_ - 2 * nq_ - nm_), a_(activation), wq_(pose_weight), qref_(std::move(q_ref)),
-        M0_(std::move(M0)) {
+        nx_(p_.numStates()), ne_(nx_ - 2 * nq_ - nm_), na_(o.free_activations ? nm_ : 0),
+        a_(activation), wa_(o.activation_weight), wr_(o.reserve_weight), qref_(std::move(q_ref)),
+        wq_(std::move(wq)), fixed_(o.fixed_coordinates), M0_(std::move(M0)) {
+    fixed_.resize(nq_, false);
     const auto pl = p_.pointLayout();
-    for (int j = 0; j < nq_; ++j) col_.push_back(pl.x(j));
-    for (int m = 0; m < ne_; ++m) col_.push_back(pl.x(2 * nq_ + nm_ + m));
-    for (int k = 0; k < nr_; ++k) col_.push_back(pl.u(nm_ + k));
-    std::vector<int> zof(pl.size(), -1);
-    for (size_t i = 0; i < col_.size(); ++i) zof[col_[i]] = static_cast<int>(i);
+    for (int j = 0; j < nq_; ++j) col_.push_back({pl.x(j), -1});
+    for (int m = 0; m < ne_; ++m) col_.push_back({pl.x(2 * nq_ + nm_ + m), -1});
+    for (int k = 0; k < nr_; ++k) col_.push_back({pl.u(nm_ + k), -1});
+    // a free activation is both the state a/<muscle> and the excitation e/<muscle> (a = e: at rest)
+    for (int m = 0; m < na_; ++m) col_.push_back({pl.x(2 * nq_ + m), pl.u(m)});
+    zof_.assign(pl.size(), -1);
+    for (size_t i = 0; i < col_.size(); ++i) {
+      zof_[col_[i].first] = static_cast<int>(i);
+      if (col_[i].second >= 0) zof_[col_[i].second] = static_cast<int>(i);
+    }
     // torque-balance rows are dense in z (M0 mixes the acceleration rows)
     for (int i = 0; i < nq_; ++i)
       for (int z = 0; z < numVariables(); ++z) jac_.emplace_back(i, z);
     // tendon rows: the dynamics pattern restricted to z
     for (const auto& [r, c] : f_->jacobianSparsity())
-      if (r >= 2 * nq_ + nm_ && zof[c] >= 0) jac_.emplace_back(nq_ + r - (2 * nq_ + nm_), zof[c]);
+      if (r >= 2 * nq_ + nm_ && zof_[c] >= 0) jac_.emplace_back(nq_ + r - (2 * nq_ + nm_), zof_[c]);
     std::sort(jac_.begin(), jac_.end());
     jac_.erase(std::unique(jac_.begin(), jac_.end()), jac_.end());
     w_.assign(pl.size(), 0.0);
@@ -55,19 +63,28 @@ class StaticNlp final : public Nlp {
     y_.resize(nx_);
     jv_.resize(f_->jacobianSparsity().size());
     // start point
-    Eigen::VectorXd act = Eigen::VectorXd::Constant(nm_, a_);
+    Eigen::VectorXd act = Eigen::VectorXd::Constant(
+        nm_, na_ && o.start_activation >= 0.0 ? o.start_activation : a_);
     const Eigen::VectorXd x0 = restingState(s, qref_, act);
     start_.assign(numVariables(), 0.0);
     for (int j = 0; j < nq_; ++j) start_[j] = qref_[j];
     for (int m = 0; m < ne_; ++m) start_[nq_ + m] = x0[2 * nq_ + nm_ + m];
+    const double a_start = o.start_activation >= 0.0 ? o.start_activation : a_;
+    for (int m = 0; m < na_; ++m) start_[nq_ + ne_ + nr_ + m] = a_start;
+    if (o.x_start.size() == nx_) {
+      for (int j = 0; j < nq_; ++j) start_[j] = fixed_[j] ? qref_[j] : o.x_start[j];
+      for (int m = 0; m < ne_; ++m) start_[nq_ + m] = o.x_start[2 * nq_ + nm_ + m];
+      for (int m = 0; m < na_; ++m)
+        start_[nq_ + ne_ + nr_ + m] = std::max(a_, o.x_start[2 * nq_ + m]);
+    }
   }
 
-  int numVariables() const override { return nq_ + ne_ + nr_; }
+  int numVariables() const override { return nq_ + ne_ + nr_ + na_; }
   int numConstraints() const override { return nq_ + ne_; }
   void bounds(double* zl, double* zu, double* gl, double* gu) const override {
     for (int j = 0; j < nq_; ++j) {
-      zl[j] = p_.states()[j].bounds.lower;
-      zu[j] = p_.states()[j].bounds.upper;
+      zl[j] = fixed_[j] ? qref_[j] : p_.states()[j].bounds.lower;
+      zu[j] = fixed_[j] ? qref_[j] : p_.states()[j].bounds.upper;
     }
     // tendon forces: free below (a slack tendon's isometric equilibrium lies slightly below 0 on
     // the De Groote curve, outside the plant's bound 0); the equality rows determine them
@@ -79,19 +96,25 @@ class StaticNlp final : public Nlp {
       zl[nq_ + ne_ + k] = p_.controls()[nm_ + k].bounds.lower;
       zu[nq_ + ne_ + k] = p_.controls()[nm_ + k].bounds.upper;
     }
+    for (int m = 0; m < na_; ++m) {
+      zl[nq_ + ne_ + nr_ + m] = std::max(a_, p_.controls()[m].bounds.lower);
+      zu[nq_ + ne_ + nr_ + m] = std::min(1.0, p_.controls()[m].bounds.upper);
+    }
     for (int i = 0; i < numConstraints(); ++i) gl[i] = gu[i] = 0.0;
   }
   void startPoint(double* z) const override { std::copy(start_.begin(), start_.end(), z); }
   double objective(const double* z) override {
     double f = 0.0;
-    for (int k = 0; k < nr_; ++k) f += z[nq_ + ne_ + k] * z[nq_ + ne_ + k];
-    for (int j = 0; j < nq_; ++j) f += wq_ * (z[j] - qref_[j]) * (z[j] - qref_[j]);
+    for (int k = 0; k < nr_; ++k) f += wr_ * z[nq_ + ne_ + k] * z[nq_ + ne_ + k];
+    for (int j = 0; j < nq_; ++j) f += wq_[j] * (z[j] - qref_[j]) * (z[j] - qref_[j]);
+    for (int m = 0; m < na_; ++m) f += wa_ * z[nq_ + ne_ + nr_ + m] * z[nq_ + ne_ + nr_ + m];
     return f;
   }
   void gradient(const double* z, double* g) override {
     std::fill(g, g + numVariables(), 0.0);
-    for (int k = 0; k < nr_; ++k) g[nq_ + ne_ + k] = 2.0 * z[nq_ + ne_ + k];
-    for (int j = 0; j < nq_; ++j) g[j] = 2.0 * wq_ * (z[j] - qref_[j]);
+    for (int k = 0; k < nr_; ++k) g[nq_ + ne_ + k] = 2.0 * wr_ * z[nq_ + ne_ + k];
+    for (int j = 0; j < nq_; ++j) g[j] = 2.0 * wq_[j] * (z[j] - qref_[j]);
+    for (int m = 0; m < na_; ++m) g[nq_ + ne_ + nr_ + m] = 2.0 * wa_ * z[nq_ + ne_ + nr_ + m];
   }
   void constraints(const double* z, double* g) override {
     load(z);
@@ -105,14 +128,12 @@ class StaticNlp final : public Nlp {
     load(z);
     f_->evalJacobian(ws_.get(), w_.data(), y_.data(), jv_.data());
     const int n = numVariables();
-    std::vector<int> zof(p_.pointLayout().size(), -1);
-    for (size_t i = 0; i < col_.size(); ++i) zof[col_[i]] = static_cast<int>(i);
     Eigen::MatrixXd Jqdd = Eigen::MatrixXd::Zero(nq_, n);
     Eigen::MatrixXd Jft = Eigen::MatrixXd::Zero(ne_, n);
     const auto& sp = f_->jacobianSparsity();
     for (size_t e = 0; e < sp.size(); ++e) {
       const auto [r, c] = sp[e];
-      const int zc = zof[c];
+      const int zc = zof_[c];
       if (zc < 0) continue;
       if (r >= nq_ && r < 2 * nq_) Jqdd(r - nq_, zc) += jv_[e];
       else if (r >= 2 * nq_ + nm_) Jft(r - 2 * nq_ - nm_, zc) += jv_[e];
@@ -126,7 +147,8 @@ class StaticNlp final : public Nlp {
   std::string variableName(int j) const override {
     if (j < nq_) return p_.states()[j].name;
     if (j < nq_ + ne_) return p_.states()[2 * nq_ + nm_ + (j - nq_)].name;
-    return p_.controls()[nm_ + (j - nq_ - ne_)].name;
+    if (j < nq_ + ne_ + nr_) return p_.controls()[nm_ + (j - nq_ - ne_)].name;
+    return p_.states()[2 * nq_ + (j - nq_ - ne_ - nr_)].name;
   }
   std::string constraintName(int i) const override {
     return i < nq_ ? "balance/" + p_.states()[i].name.substr(2)
@@ -135,7 +157,10 @@ class StaticNlp final : public Nlp {
 
   /// The full point input w at z.
   const std::vector<double>& load(const double* z) {
-    for (size_t i = 0; i < col_.size(); ++i) w_[col_[i]] = z[i];
+    for (size_t i = 0; i < col_.size(); ++i) {
+      w_[col_[i].first] = z[i];
+      if (col_[i].second >= 0) w_[col_[i].second] = z[i];
+    }
     return w_;
   }
   const std::vector<double>& point() const { return w_; }
@@ -145,11 +170,13 @@ class StaticNlp final : public Nlp {
   const bodies::MusculoskeletalPlant& p_;
   PointFunctionPtr f_;
   std::unique_ptr<FunctionWorkspace> ws_;
-  int nq_, nm_, nr_, nx_, ne_;  // ne_: tendon-force states (elastic tendons)
-  double a_, wq_;
-  Eigen::VectorXd qref_;
+  int nq_, nm_, nr_, nx_, ne_, na_;  // ne_: tendon-force states (elastic tendons)
+  double a_, wa_, wr_;
+  Eigen::VectorXd qref_, wq_;
+  std::vector<bool> fixed_;
   Eigen::MatrixXd M0_;
-  std::vector<int> col_;  // z index -> w index
+  std::vector<std::pair<int, int>> col_;  // z index -> w index (and a second w index or -1)
+  std::vector<int> zof_;                  // w index -> z index or -1
   SparsityPattern jac_;
   std::vector<double> w_, y_, jv_, start_;
 };
@@ -224,13 +251,20 @@ StaticEquilibriumResult solveStaticEquilibrium(const MusculoskeletalSetup& s,
   if (a < 0.0) a = nm > 0 ? p.states()[2 * nq].bounds.lower : 0.0;
   Eigen::VectorXd q0 = o.q_start;
   if (q0.size() == 0) q0 = lowerToCarryWeight(s, s.skeleton.defaultCoordinates());
+  if (o.x_start.size() != 0 && o.x_start.size() != p.numStates())
+    throw InputError("static equilibrium: x_start needs " + std::to_string(p.numStates()) +
+                     " values");
   if (q0.size() != nq) throw InputError("static equilibrium: q_start needs " + std::to_string(nq) +
                                         " coordinates");
   bodies::SkeletonWorkspace<double> ws(s.skeleton);
   Eigen::MatrixXd M0(nq, nq);
   bodies::massMatrix(s.skeleton, ws, bodies::InVector<double>(q0), bodies::OutMatrix<double>(M0));
 
-  StaticNlp nlp(s, a, o.pose_weight, q0, M0);
+  Eigen::VectorXd wq = o.pose_weights;
+  if (wq.size() == 0) wq = Eigen::VectorXd::Constant(nq, o.pose_weight);
+  if (wq.size() != nq)
+    throw InputError("static equilibrium: pose_weights needs " + std::to_string(nq) + " values");
+  StaticNlp nlp(s, o, a, q0, wq, M0);
   IpoptSolver solver(o.ipopt);
   solver.progress_sink = [](const std::string&) {};
   const NlpResult r = solver.solve(nlp);
@@ -238,6 +272,7 @@ StaticEquilibriumResult solveStaticEquilibrium(const MusculoskeletalSetup& s,
   StaticEquilibriumResult out;
   out.converged = r.converged();
   out.status = toString(r.status);
+  if (r.status == SolveStatus::Failed) out.status += " (" + r.ipopt_message + ")";
   out.iterations = r.iterations;
   out.objective = r.objective;
   std::vector<double> z = r.z;
@@ -255,6 +290,7 @@ StaticEquilibriumResult solveStaticEquilibrium(const MusculoskeletalSetup& s,
   const Eigen::Map<const Eigen::VectorXd> qdd(y.data() + nq, nq);
   out.max_acceleration = qdd.cwiseAbs().maxCoeff();
   out.max_generalised_residual = (M0 * qdd).cwiseAbs().maxCoeff();
+  out.max_activation = nm ? out.x.segment(2 * nq, nm).maxCoeff() : 0.0;
   for (int i = 2 * nq + nm; i < pl.nx; ++i)  // tendon-force states (elastic tendons)
     out.max_tendon_rate = std::max(out.max_tendon_rate, std::abs(y[i]));
   return out;

@@ -16,7 +16,14 @@
 /// bodies such as the toes otherwise make the rows of \f$\ddot q\f$ differ by orders of
 /// magnitude. The Jacobian is exact (the plant's dynamics Jacobian premultiplied by M0); the
 /// Hessian is Ipopt's limited-memory approximation.
+///
+/// **Free activations** (`free_activations`): the activations a (= excitations, in [a_min, 1])
+/// become unknowns too and the cost gains \f$w_a \sum_m a_m^2\f$: the static solution with
+/// minimal (squared) activation that holds a pose which passive forces alone cannot hold, e.g.
+/// a squat. Per-coordinate pose weights (`pose_weights`) let a task hold the joint angles it
+/// gives (large weight) while the floating base settles (small weight).
 #include <string>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -50,6 +57,21 @@ struct StaticEquilibriumOptions {
   /// Weight w_q of the pose regularisation (per rad^2 or m^2); makes the pose unique (a free
   /// floating base can stand anywhere on the plane).
   double pose_weight = 1e-2;
+  /// Per-coordinate pose weights (per rad^2 or m^2, size nq) replacing pose_weight; empty =
+  /// pose_weight for every coordinate.
+  Eigen::VectorXd pose_weights;
+  /// Coordinates held exactly at q_start (their bounds become [q_start, q_start]); empty = none.
+  std::vector<bool> fixed_coordinates;
+  /// Activations (= excitations) are unknowns in [a_min, 1] with cost activation_weight * sum a^2.
+  bool free_activations = false;
+  double activation_weight = 1.0;  ///< w_a (-)
+  /// Weight of the squared reserve controls (-).
+  double reserve_weight = 1.0;
+  /// Start point as a full state [q, v, a, ft] (e.g. an earlier solution); empty = q_start with
+  /// the resting state. q_start stays the reference pose.
+  Eigen::VectorXd x_start;
+  /// Start value of free activations (-); negative = `activation`.
+  double start_activation = -1.0;
   /// Start and reference pose (empty = the model's default pose lowered until the contacts carry
   /// the body weight, lowerToCarryWeight).
   Eigen::VectorXd q_start;
@@ -76,6 +98,7 @@ struct StaticEquilibriumResult {
   double max_tendon_rate = 0.0;      ///< max |dft/dt| at the solution (1/s)
   double max_generalised_residual = 0.0;  ///< max |M0 qdd| (N m or N)
   double objective = 0.0;
+  double max_activation = 0.0;  ///< max a at the solution (-)
 };
 
 /// Solves the static equilibrium NLP. The plant should have reserves (reserve_coordinates);

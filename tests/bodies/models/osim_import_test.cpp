@@ -50,9 +50,11 @@ const std::vector<std::string> kFullbodyArgs = {
     "--fit-range-deg", "lumbar_extension=-75,25",
     "--fit-range-deg", "lumbar_bending=-45,45",
     "--fit-range-deg", "lumbar_rotation=-45,45",
-    "--fit-target", "0.8"};
+    "--fit-target", "0.8",
+    "--passive-moments", "anderson1999"};
 const std::vector<std::string> kPlanarArgs = {"--contacts-from", kJumper, "--fit-range-deg",
-                                              "hip_flexion_?=-30,90"};
+                                              "hip_flexion_?=-30,90", "--passive-moments",
+                                              "anderson1999"};
 
 int runImport(const std::string& in, const std::string& out, std::vector<std::string> extra) {
   std::vector<std::string> args = {"dynopt", "import-osim", in, "-o", out};
