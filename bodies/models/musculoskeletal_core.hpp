@@ -87,6 +87,7 @@ struct MusculoskeletalPlant::Core {
   std::vector<int> reserve_coord;
   double reserve_scale = 1.0;
   std::vector<std::string> marker_names;
+  std::vector<std::string> contact_names;
   std::vector<int> marker_body;
   std::vector<Eigen::Vector3d> marker_loc;
   struct Limit {

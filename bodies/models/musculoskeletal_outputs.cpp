@@ -3,8 +3,8 @@
 /// the point function that evaluates any list of them with its exact Jacobian.
 ///
 /// A kind has a name pattern whose placeholders range over the model ({axis} = x, y, z;
-/// {group} = the contact groups and `total`; {marker}; {muscle}; {term} = the four metabolic
-/// terms; {body}, once per body named), a unit, the parts of the model it needs evaluated
+/// {group} = the contact groups and `total`; {marker}; {muscle}; {contact}; {term} = the four
+/// metabolic terms; {body}, once per body named), a unit, the parts of the model it needs evaluated
 /// (Part), its Jacobian columns, and its evaluation: a *kinematic* value from the skeleton's
 /// kinematics at (q, v) (with the mass centre and contact forces on request), differentiated by
 /// chunked AD over (q, v); a sum of *muscle* contributions, each from one muscle's Hill outputs
@@ -42,7 +42,7 @@ struct OutputKind;
 struct OutputRow {
   const OutputKind* kind = nullptr;
   int axis = 0;            ///< {axis}: 0, 1, 2 = x, y, z
-  int index = -1;          ///< {group} (-1 = total), {marker}, {muscle} or {term}
+  int index = -1;          ///< {group} (-1 = total), {marker}, {muscle}, {contact} or {term}
   int body[2] = {-1, -1};  ///< {body}, in the order written
 };
 
@@ -157,6 +157,16 @@ void apexHeight(const KinematicPoint<T>& p, const OutputRow&, T& y) {
   const T s = smoothMax(vu, T(0.0), kApexSpeedSmoothing);
   y = h + s * s / (2.0 * gn);
 }
+/// contact_clearance/C: height of contact sphere C's lowest point above its ground plane,
+/// \f$p_y - r - h\f$ (m; negative = penetration), the geometric lift-off test (the contact force
+/// itself is a steep function of it: a task constrains the clearance, not the force).
+template <class T>
+void contactClearance(const KinematicPoint<T>& p, const OutputRow& r, T& y) {
+  const Vector3<T> lp = p.c.contact_loc[r.index].template cast<T>();
+  const auto& cp = p.c.contacts[r.index].parameters();
+  y = pointPosition(p.sk, p.c.contact_body[r.index], InPoint<T>(lp))[1] - cp.radius -
+      cp.ground_height;
+}
 /// separation/A/B: z of body A's origin minus z of body B's origin (m, ground frame).
 template <class T>
 void bodySeparation(const KinematicPoint<T>& p, const OutputRow& r, T& y) {
@@ -197,6 +207,11 @@ const OutputKind kOutputKinds[] = {
      .parts = kKinematics | kContacts,
      .columns = stateColumns,
      .kinematic = [](const auto& p, const OutputRow& r, auto& y) { groundForce(p, r, y); }},
+    {.pattern = "contact_clearance/{contact}",
+     .unit = "m",
+     .parts = kKinematics,
+     .columns = positionColumns,
+     .kinematic = [](const auto& p, const OutputRow& r, auto& y) { contactClearance(p, r, y); }},
     {.pattern = "marker/{marker}/{axis}",
      .unit = "m",
      .parts = kKinematics,
@@ -295,6 +310,7 @@ void expand(const Core& c, const OutputKind& kind, F&& f) {
     else if (ph == "term") each(kTerms, [](OutputRow& r, int i) { r.index = i; });
     else if (ph == "marker") each(c.marker_names, [](OutputRow& r, int i) { r.index = i; });
     else if (ph == "muscle") each(c.muscle_names, [](OutputRow& r, int i) { r.index = i; });
+    else if (ph == "contact") each(c.contact_names, [](OutputRow& r, int i) { r.index = i; });
     else if (ph == "body") each(c.body_names, [&](OutputRow& r, int i) { r.body[nbody] = i; });
     else if (ph == "group") {
       std::vector<std::string> g = c.groups;

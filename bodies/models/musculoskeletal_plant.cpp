@@ -104,6 +104,7 @@ MusculoskeletalPlant::MusculoskeletalPlant(const ModelDescription& model,
     c->contacts.emplace_back(cs.parameters);
     c->contact_body.push_back(c->skel.bodyIndex(cs.body));
     c->contact_loc.push_back(cs.location);
+    c->contact_names.push_back(cs.name);
     std::string g = cs.body;
     if (g.size() > 2 && g.compare(g.size() - 2, 2, "_r") == 0) g = "right";
     else if (g.size() > 2 && g.compare(g.size() - 2, 2, "_l") == 0) g = "left";

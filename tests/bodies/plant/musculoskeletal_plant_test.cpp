@@ -438,3 +438,40 @@ TEST(MusculoskeletalPlant, SeparationIsTheZDistanceOfTwoBodyOrigins) {
     EXPECT_TRUE(r.ok(1e-6)) << r.max_error << " at " << r.worst << " missing " << r.missing;
   }
 }
+
+TEST(MusculoskeletalPlant, ContactClearanceIsTheSphereBottomAboveTheGround) {
+  // a marker at each contact sphere's centre: clearance = marker y - radius - ground height;
+  // a clear sphere carries no load, a penetrating one does
+  ModelDescription m = spatialModel();
+  m.contacts[0].parameters.radius = 0.01;
+  m.contacts[1].parameters.ground_height = 0.02;
+  for (const auto& c : m.contacts) m.markers.push_back({"at_" + c.name, c.body, c.location});
+  const MusculoskeletalPlant p(m, smallPaths());
+  EXPECT_EQ(p.outputUnit("contact_clearance/" + m.contacts[0].name), "m");
+  const std::vector<std::string> n = {
+      "contact_clearance/" + m.contacts[0].name, "contact_clearance/" + m.contacts[1].name,
+      "marker/at_" + m.contacts[0].name + "/y", "marker/at_" + m.contacts[1].name + "/y",
+      "grf/total/y"};
+  for (unsigned seed : {51u, 52u, 53u}) {
+    const auto w = randomState(p, seed);
+    const auto y = evalOutputs(p, n, w);
+    EXPECT_NEAR(y[0], y[2] - 0.01, 1e-15);
+    EXPECT_NEAR(y[1], y[3] - 0.02, 1e-15);
+    const auto r = checkPointFunction(*p.outputs({n[0], n[1]}), w, 1e-6, 1e-6);
+    EXPECT_TRUE(r.ok(1e-6)) << r.max_error << " at " << r.worst << " missing " << r.missing;
+  }
+  // lowered until both spheres are 1 mm clear: (almost) no ground force; 1 mm deep: force
+  auto w = randomState(p, 54u);
+  const int ty = p.pointLayout().x(0);  // pelvis_ty
+  for (int j = 0; j < p.numCoordinates(); ++j) w[p.pointLayout().x(p.numCoordinates() + j)] = 0.0;
+  for (double target : {1e-3, -1e-3}) {
+    for (int it = 0; it < 2; ++it) {
+      const auto y = evalOutputs(p, n, w);
+      w[ty] += target - std::min(y[0], y[1]);
+    }
+    const auto y = evalOutputs(p, n, w);
+    EXPECT_NEAR(std::min(y[0], y[1]), target, 1e-9);
+    if (target > 0) EXPECT_LT(std::abs(y[4]), 1.0);
+    else EXPECT_GT(y[4], 10.0);
+  }
+}
