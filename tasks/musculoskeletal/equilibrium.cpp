@@ -268,10 +268,10 @@ int equilibriumMain(const std::vector<std::string>& args) {
   }
   const auto cn = p.controlNames();
   for (int j = p.numMuscles(); j < pl.nu; ++j)
-    os << "# reserve " << cn[j] << ": " << num(r.u[j] * reserve_force) << " N m or N\n";
+    os << "# reserve " << cn[j] << ": " << formatValue(r.u[j] * reserve_force) << " N m or N\n";
   os << "initial:\n";
   const auto sn = p.stateNames();
-  for (int i = 0; i < pl.nx; ++i) os << "  " << sn[i] << ": " << num(r.x[i]) << "\n";
+  for (int i = 0; i < pl.nx; ++i) os << "  " << sn[i] << ": " << formatValue(r.x[i]) << "\n";
   if (out_file.empty()) {
     std::cout << os.str();
   } else {

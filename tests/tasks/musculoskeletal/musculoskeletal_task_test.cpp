@@ -630,3 +630,81 @@ TEST(MusculoskeletalCli, ImportOsimIsWired) {
   EXPECT_NE(r.out.find("contacts: 10\n"), std::string::npos) << r.out;
   EXPECT_EQ(runDynopt(d.path, "import-osim").code, 2);
 }
+
+// ---------------------------------------------------------------------------------------------
+// dynopt equilibrium: the static squat of the jump tasks
+
+TEST(MusculoskeletalCli, EquilibriumHoldsThePlanarSquatWithMinimalActivations) {
+  REQUIRE_MODEL(kPlanar);
+  TempDir t;
+  const std::string pose =
+      " --q pelvis_tilt=-0.435194554 --q hip_flexion_r=1.32645023 --q hip_flexion_l=1.32645023"
+      " --q knee_angle_r=-1.396264572 --q knee_angle_l=-1.396264572 --q ankle_angle_r=0.5"
+      " --q ankle_angle_l=0.5 --q lumbar_extension=-0.17453293";
+  const CliRun r = runDynopt(t.path, "equilibrium '" + kPlanar.string() + "'" + pose +
+                                         " --free 'pelvis_*' --reserve lumbar_extension -o s.yaml");
+  ASSERT_EQ(r.code, 0) << r.err;
+  // the fragment reads as a task's problem.initial and fixes every state of the plant
+  const ConfigNode root = loadConfigFile(t.path / "s.yaml");
+  const ConfigNode* init = root.find("initial");
+  ASSERT_NE(init, nullptr);
+  const auto& s = setupOf(kPlanar, "lumbar_extension", 100.0, 1e3, 0.01);
+  const auto& p = *s.plant;
+  const int nq = p.numCoordinates(), nm = p.numMuscles();
+  Eigen::VectorXd x(p.numStates());
+  for (int i = 0; i < p.numStates(); ++i) {
+    const ConfigNode* v = init->find(p.states()[i].name);
+    ASSERT_NE(v, nullptr) << p.states()[i].name;
+    x[i] = std::stod(v->scalar());
+  }
+  // held joints exactly at the pose, at rest, activations in [0.01, 1] and below 0.6
+  EXPECT_EQ(x[p.skeleton().coordinateIndex("knee_angle_r")], -1.396264572);
+  EXPECT_EQ(x[p.skeleton().coordinateIndex("lumbar_extension")], -0.17453293);
+  for (int j = 0; j < p.numCoordinates(); ++j) EXPECT_EQ(x[p.numCoordinates() + j], 0.0);
+  for (int m = 0; m < nm; ++m) {
+    EXPECT_GE(x[2 * nq + m], 0.01 - 1e-12);
+    EXPECT_LT(x[2 * nq + m], 0.6);
+  }
+  // static: with excitations = activations and the reported lumbar moment, no acceleration
+  // beyond the solver tolerance, and the contacts carry the body weight
+  const std::string text = slurp(t.path / "s.yaml");
+  const auto at = text.find("# reserve tau/lumbar_extension: ");
+  ASSERT_NE(at, std::string::npos);
+  const double lumbar = std::stod(text.substr(at + 32));
+  const auto pl = p.pointLayout();
+  std::vector<double> w(pl.size(), 0.0), xd(pl.nx);
+  for (int i = 0; i < pl.nx; ++i) w[pl.x(i)] = x[i];
+  for (int m = 0; m < nm; ++m) w[pl.u(m)] = x[2 * nq + m];
+  w[pl.u(nm)] = lumbar / 100.0;
+  auto ws = p.dynamics()->createWorkspace();
+  p.dynamics()->eval(ws.get(), w.data(), xd.data());
+  // accelerations (rad/s^2, m/s^2) to 1e-5; tendon-force rates (1/s) to 1e-4: Ipopt stops on
+  // its scaled residual, and a slack tendon's row (bifemsh, F~T ~ -0.006) is scaled down the most
+  // (5e-5 1/s measured: F~T would drift by 1.5e-5 over a 0.3 s jump)
+  for (int i = 0; i < pl.nx; ++i)
+    EXPECT_LT(std::abs(xd[i]), i < 2 * nq + nm ? 1e-5 : 1e-4) << p.states()[i].name;
+  const auto f = p.outputs({"grf/total/y"});
+  double fy = 0.0;
+  auto fws = f->createWorkspace();
+  f->eval(fws.get(), w.data(), &fy);
+  EXPECT_NEAR(fy, p.totalMass() * 9.80665, 1e-3);
+}
+
+TEST(MusculoskeletalCli, EquilibriumRejectsBadInputAndKeepsFiles) {
+  REQUIRE_MODEL(kPlanar);
+  TempDir t;
+  const std::string m = "'" + kPlanar.string() + "'";
+  for (const std::string& bad :
+       {std::string("--q knee=1"), std::string("--q knee_angle_r"), std::string("--free 'nope*'"),
+        std::string("--min-activation 2"), std::string("--hold-weight -1"),
+        std::string("--bogus")}) {
+    const CliRun r = runDynopt(t.path, "equilibrium " + m + " " + bad + " -o s.yaml");
+    EXPECT_EQ(r.code, 2) << bad << ": " << r.err;
+    EXPECT_NE(r.err.find("equilibrium"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(t.path / "s.yaml")) << bad;
+  }
+  std::ofstream(t.path / "s.yaml") << "keep\n";
+  const CliRun r = runDynopt(t.path, "equilibrium " + m + " -o s.yaml");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(slurp(t.path / "s.yaml"), "keep\n");
+}
