@@ -86,7 +86,8 @@ if(DYNOPT_WITH_BULLET)
 endif()
 
 # --- command-line tool ------------------------------------------------------------------------
-add_executable(dynopt ${PROJECT_SOURCE_DIR}/app/main.cpp)
+add_executable(dynopt ${PROJECT_SOURCE_DIR}/app/main.cpp
+  ${PROJECT_SOURCE_DIR}/app/report_command.cpp ${PROJECT_SOURCE_DIR}/app/model_command.cpp)
 target_link_libraries(dynopt PRIVATE dynopt_all)
 
 if(DYNOPT_BUILD_TESTS)
@@ -124,6 +125,12 @@ if(DYNOPT_BUILD_TESTS)
       endif()
     endforeach()
   endforeach()
+  # the HTML reports in headless Chromium (tests/browser; skips, exit 77, without node,
+  # Chromium or web/node_modules); screenshots in build/report_browser/
+  add_test(NAME report_browser
+    COMMAND ${PROJECT_SOURCE_DIR}/tests/browser/report_browser_test.sh $<TARGET_FILE:dynopt>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/report_browser)
+  set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 endif()
 
 if(DYNOPT_BUILD_BENCHMARKS)

@@ -33,6 +33,8 @@
 #include "tasks/musculoskeletal/equilibrium.hpp"
 #include "speech/jaw/speech_metrics.hpp"
 #include "tasks/register/register_all.hpp"
+#include "app/model_command.hpp"
+#include "app/report_command.hpp"
 
 namespace {
 
@@ -55,7 +57,9 @@ const char* const kUsage =
     "  simulate MODEL.yaml forward-simulate a model with given excitations (CVODES)\n"
     "  equilibrium MODEL.yaml  static start state (pose + minimal activations) as a task fragment\n"
     "  import-osim IN.osim convert an OpenSim model to a dynopt model file\n"
+    "  model fit-paths M   fit a model file's stale path surrogates and store them in it\n"
     "  speech metrics DIR  post-process jaw-cycle results (speech_metrics.json, speech/README.md)\n"
+    "  report DIR          write DIR/report.html: summary, plots, animation (run or sweep folder)\n"
     "\n"
     "options:\n"
     "  -h, --help          help (also after a command: dynopt run --help)\n"
@@ -68,7 +72,8 @@ const char* const kRunUsage =
     "                  [--check-derivatives]\n"
     "\n"
     "Solves the task and writes DIR (default: output.dir of the task, else results/<name>):\n"
-    "summary.json, states.csv, controls.csv, solution.sto, iterations.csv, config.resolved.yaml.\n"
+    "summary.json, states.csv, controls.csv, solution.sto, iterations.csv, config.resolved.yaml,\n"
+    "and report.html for musculoskeletal plants (output.report: false skips it).\n"
     "\n"
     "  -o, --output DIR       results folder (must not exist unless --force)\n"
     "  --set KEY.PATH=VALUE   override a value after includes, e.g. --set "
@@ -365,8 +370,14 @@ int main(int argc, char** argv) {
     if (cmd == "run") return cmdRun(rest);
     if (cmd == "check") return cmdCheck(rest);
     if (cmd == "describe") return cmdDescribe(rest);
+    if (cmd == "report") return dynopt::app::reportMain(rest);
+    if (cmd == "model") return dynopt::app::modelMain(rest);
     if (cmd == "import-osim") return dynopt::bodies::importOsimMain(argc, argv);
-    if (cmd == "speech") return dynopt::speech::speechMain(rest);
+    if (cmd == "speech") {
+      dynopt::RegistrySet reg;
+      dynopt::registerAll(reg);
+      return dynopt::speech::speechMain(rest, reg);
+    }
     if (cmd == "simulate") {
       installInterruptHandler();
       return dynopt::tasks::simulateMain(rest);
@@ -379,7 +390,8 @@ int main(int argc, char** argv) {
     }
     throw InputError("unknown command '" + cmd + "'" +
                      dynopt::didYouMean(cmd, {"run", "check", "describe", "sweep", "simulate",
-                                              "import-osim", "speech", "equilibrium"}) +
+                                              "import-osim", "speech", "report", "model",
+                                              "equilibrium"}) +
                      " (dynopt --help lists the commands)");
   } catch (const dynopt::ConfigError& e) {
     std::cerr << e.what() << "\n";
