@@ -30,7 +30,6 @@
 #include "bodies/models/osim_import.hpp"
 #include "tasks/musculoskeletal/musculoskeletal_setup.hpp"
 #include "tasks/musculoskeletal/simulate.hpp"
-#include "tasks/musculoskeletal/equilibrium.hpp"
 #include "speech/jaw/speech_metrics.hpp"
 #include "tasks/register/register_all.hpp"
 #include "app/model_command.hpp"
@@ -55,9 +54,10 @@ const char* const kUsage =
     "                      control_effort, a kind such as cost, or 'task' for the file layout)\n"
     "  sweep SWEEP.yaml    solve a task over a grid of --set values in parallel processes\n"
     "  simulate MODEL.yaml forward-simulate a model with given excitations (CVODES)\n"
-    "  equilibrium MODEL.yaml  static start state (pose + minimal activations) as a task fragment\n"
     "  import-osim IN.osim convert an OpenSim model to a dynopt model file\n"
     "  model fit-paths M   fit a model file's stale path surrogates and store them in it\n"
+    "  model equilibrium M static start state of a pose (minimal activations), a task fragment\n"
+
     "  speech metrics DIR  post-process jaw-cycle results (speech_metrics.json, speech/README.md)\n"
     "  report DIR          write DIR/report.html: summary, plots, animation (run or sweep folder)\n"
     "\n"
@@ -382,7 +382,6 @@ int main(int argc, char** argv) {
       installInterruptHandler();
       return dynopt::tasks::simulateMain(rest);
     }
-    if (cmd == "equilibrium") return dynopt::tasks::equilibriumMain(rest);
     if (cmd == "sweep") {
       std::error_code ec;
       const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
@@ -390,8 +389,7 @@ int main(int argc, char** argv) {
     }
     throw InputError("unknown command '" + cmd + "'" +
                      dynopt::didYouMean(cmd, {"run", "check", "describe", "sweep", "simulate",
-                                              "import-osim", "speech", "report", "model",
-                                              "equilibrium"}) +
+                                              "import-osim", "speech", "report", "model"}) +
                      " (dynopt --help lists the commands)");
   } catch (const dynopt::ConfigError& e) {
     std::cerr << e.what() << "\n";

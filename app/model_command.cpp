@@ -6,26 +6,31 @@
 
 #include "engine/core/error.hpp"
 #include "engine/core/names.hpp"
+#include "tasks/musculoskeletal/equilibrium.hpp"
 #include "tasks/musculoskeletal/fit_paths.hpp"
 
 namespace dynopt::app {
 
 int modelMain(const std::vector<std::string>& args) {
   static const char* usage =
-      "usage: dynopt model fit-paths MODEL.yaml...\n\n"
+      "usage: dynopt model fit-paths MODEL.yaml...\n"
+      "       dynopt model equilibrium MODEL.yaml [options]   (see dynopt model equilibrium -h)\n\n"
       "Fits the path surrogates of each model file that are missing or stale (the muscle\n"
       "geometry or path_fitting changed) and stores them in the file's path_surrogates\n"
       "section (replaced; the rest of the file, comments included, is kept), so that runs load\n"
       "them instead of refitting. Works for hand-written model files and for those written by\n"
       "dynopt import-osim. A file whose surrogates are current is left as it is.\n"
+      "equilibrium: the static start state of a pose (minimal activations) as a task fragment.\n"
       "Exit codes: 0 ok, 2 bad input.\n";
   if (args.empty() || args[0] == "-h" || args[0] == "--help") {
     std::cout << usage;
     return args.empty() ? 2 : 0;
   }
+  if (args[0] == "equilibrium")
+    return tasks::equilibriumMain(std::vector<std::string>(args.begin() + 1, args.end()));
   if (args[0] != "fit-paths")
     throw InputError("model: unknown subcommand '" + args[0] + "'" +
-                     didYouMean(args[0], {"fit-paths"}) + " (dynopt model --help)");
+                     didYouMean(args[0], {"fit-paths", "equilibrium"}) + " (dynopt model --help)");
   if (args.size() < 2) throw InputError("model fit-paths: give at least one model file");
   for (size_t i = 1; i < args.size(); ++i) {
     if (!args[i].empty() && args[i][0] == '-')

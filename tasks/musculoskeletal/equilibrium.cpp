@@ -18,9 +18,10 @@ namespace dynopt::tasks {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: dynopt equilibrium MODEL.yaml [--pose FILE] [--q NAME=VALUE]... [--free GLOB]...\n"
-    "                          [--min-activation A] [--hold-weight W] [--reserve GLOB]...\n"
-    "                          [--reserve-force F] [-o FRAGMENT.yaml] [--force]\n"
+    "usage: dynopt model equilibrium MODEL.yaml [--pose FILE] [--q NAME=VALUE]... [--free GLOB]...\n"
+    "                                [--min-activation A] [--hold-weight W] [--reserve GLOB]...\n"
+    "                                [--reserve-force F] [--reserve-weight W] [--free-weight W]\n"
+    "                                [--start-activation A] [-o FRAGMENT.yaml] [--force]\n"
     "\n"
     "The static start state of a musculoskeletal task. The pose (the first row of a CSV / .sto\n"
     "file with coordinate columns, named with or without q/, and/or --q values; other\n"
@@ -36,12 +37,18 @@ constexpr const char* kUsage =
     "                       default: the root joint's coordinates\n"
     "  --hold-weight W      weight of the other coordinates (per rad^2 or m^2); default 0:\n"
     "                       they are held exactly at the pose\n"
+    "  --free-weight W      weight of the free coordinates (per rad^2 or m^2, default 1e-2)\n"
     "  --min-activation A   lower bound of activations and excitations (default 0.01)\n"
+    "  --start-activation A activations the solve starts from (default: the lower bound)\n"
     "  --reserve GLOB       coordinates with an ideal moment actuator tau/<coordinate> (the\n"
     "                       task's plant must have the same, e.g. a trunk without muscles);\n"
-    "                       cost sum tau^2 in units of --reserve-force (N m or N, default 100)\n"
+    "                       cost W sum tau^2 in units of --reserve-force (N m or N, default\n"
+    "                       100); --reserve-weight W (default 1)\n"
     "  -o FILE              write the fragment there (default: standard output); an existing\n"
     "                       file is kept unless --force\n"
+    "\n"
+    "The solve has two stages: first with a reserve on every coordinate (weight 1e5, always\n"
+    "feasible), then as asked from that point.\n"
     "\n"
     "The fragment is a map {initial: {q/..., v/..., a/..., ft/...}} to include under a task's\n"
     "problem: map (problem: {include: FRAGMENT.yaml}); its header records the command and the\n"
@@ -231,7 +238,7 @@ int equilibriumMain(const std::vector<std::string>& args) {
   const double weight = p.totalMass() * s.model.gravity.norm();
   std::ostringstream os;
   os << "# Static start state of " << std::filesystem::path(model_file).filename().string()
-     << ", written by\n#   dynopt equilibrium";
+     << ", written by\n#   dynopt model equilibrium";
   for (const auto& a : args) os << " " << a;
   os << "\n# " << (r.converged ? "converged" : "NOT converged (" + r.status + ")") << " in "
      << r.iterations << " iterations: vertical ground force " << num(y[0]) << " N (body weight "

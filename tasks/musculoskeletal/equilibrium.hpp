@@ -1,6 +1,6 @@
 #pragma once
 /// \file equilibrium.hpp
-/// `dynopt equilibrium`: the static start state of a musculoskeletal task, written as a task
+/// `dynopt model equilibrium`: the static start state of a musculoskeletal task, written as a task
 /// fragment.
 ///
 /// Given a model file and a pose (coordinate values from a CSV / .sto file's first row and/or

@@ -677,7 +677,7 @@ TEST(MusculoskeletalCli, ImportOsimIsWired) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// dynopt equilibrium: the static squat of the jump tasks
+// dynopt model equilibrium: the static squat of the jump tasks
 
 TEST(MusculoskeletalCli, EquilibriumHoldsThePlanarSquatWithMinimalActivations) {
   REQUIRE_MODEL(kPlanar);
@@ -686,7 +686,7 @@ TEST(MusculoskeletalCli, EquilibriumHoldsThePlanarSquatWithMinimalActivations) {
       " --q pelvis_tilt=-0.435194554 --q hip_flexion_r=1.32645023 --q hip_flexion_l=1.32645023"
       " --q knee_angle_r=-1.396264572 --q knee_angle_l=-1.396264572 --q ankle_angle_r=0.5"
       " --q ankle_angle_l=0.5 --q lumbar_extension=-0.17453293";
-  const CliRun r = runDynopt(t.path, "equilibrium '" + kPlanar.string() + "'" + pose +
+  const CliRun r = runDynopt(t.path, "model equilibrium '" + kPlanar.string() + "'" + pose +
                                          " --free 'pelvis_*' --reserve lumbar_extension -o s.yaml");
   ASSERT_EQ(r.code, 0) << r.err;
   // the fragment reads as a task's problem.initial and fixes every state of the plant
@@ -743,13 +743,13 @@ TEST(MusculoskeletalCli, EquilibriumRejectsBadInputAndKeepsFiles) {
        {std::string("--q knee=1"), std::string("--q knee_angle_r"), std::string("--free 'nope*'"),
         std::string("--min-activation 2"), std::string("--hold-weight -1"),
         std::string("--bogus")}) {
-    const CliRun r = runDynopt(t.path, "equilibrium " + m + " " + bad + " -o s.yaml");
+    const CliRun r = runDynopt(t.path, "model equilibrium " + m + " " + bad + " -o s.yaml");
     EXPECT_EQ(r.code, 2) << bad << ": " << r.err;
     EXPECT_NE(r.err.find("equilibrium"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(t.path / "s.yaml")) << bad;
   }
   std::ofstream(t.path / "s.yaml") << "keep\n";
-  const CliRun r = runDynopt(t.path, "equilibrium " + m + " -o s.yaml");
+  const CliRun r = runDynopt(t.path, "model equilibrium " + m + " -o s.yaml");
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(slurp(t.path / "s.yaml"), "keep\n");
 }
