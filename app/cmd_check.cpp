@@ -112,6 +112,7 @@ int cmdCheck(const Args& args) {
   const LoadedTask task = loadTask(t.file, t.sets, reg);
   Study study(task, reg);
   std::cout << study.describe();
+  std::cout << study.guessViolations();
   if (t.check_derivatives) {
     const auto r = study.checkDerivatives();
     std::cout << "derivative check: max relative error " << r.max_error << " ("

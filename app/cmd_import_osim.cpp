@@ -1,9 +1,9 @@
 /// \file cmd_import_osim.cpp
 /// `dynopt import-osim IN.osim -o OUT.yaml [--add-foot-contacts] [--contacts-from OTHER.osim]
 /// [--fit-range-deg GLOB=MIN,MAX ...] [--fit-range GLOB=MIN,MAX ...] [--fit-target FRACTION]
-/// [--no-fit]`: the options of bodies::convertOsimModel (bodies/models/osim_conversion.hpp),
-/// the command line recorded in the file, and the printed summary. Errors print
-/// "import-osim: ..." and exit 2.
+/// [--passive-moments SET] [--no-fit]`: the options of bodies::convertOsimModel
+/// (bodies/models/osim_conversion.hpp), the command line recorded in the file, and the printed
+/// summary. Errors print "import-osim: ..." and exit 2.
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -21,9 +21,11 @@ namespace {
 const char* const kUsage =
     "usage: dynopt import-osim IN.osim -o OUT.yaml [--add-foot-contacts] "
     "[--contacts-from OTHER.osim] [--fit-range-deg GLOB=MIN,MAX ...] [--fit-range GLOB=MIN,MAX "
-    "...] [--fit-target FRACTION] [--no-fit]\n"
+    "...] [--fit-target FRACTION] [--passive-moments SET] [--no-fit]\n"
     "  --fit-target: the path surrogates' validation error must stay below FRACTION x the\n"
-    "  fit tolerance (path_fitting.target_fraction, default 0.5; in (0, 1])\n";
+    "  fit tolerance (path_fitting.target_fraction, default 0.5; in (0, 1])\n"
+    "  --passive-moments: add published passive joint moments as coordinate_limits\n"
+    "  (SET: anderson1999, the Anderson & Pandy model's; see passive_moments.hpp)\n";
 
 /// "GLOB=MIN,MAX" (rad, or deg when `deg`) as a fitting range. \throws InputError
 bodies::FitRangeOverride parseFitRange(const std::string& text, bool deg) {
@@ -49,6 +51,7 @@ int cmdImportOsim(const Args& args) {
   std::vector<std::pair<std::string, bool>> fit_ranges;  // (text, degrees)
   bool add_feet = false, fit = true;
   std::string fit_target;  // as given (recorded in the file's provenance line)
+  std::string passive;     // passive-moment set, "" = none
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     const auto value = [&](std::string& v) {
@@ -85,6 +88,16 @@ int cmdImportOsim(const Args& args) {
       if (end == fit_target.c_str() || *end != '\0' || !(f > 0.0 && f <= 1.0)) {
         std::cerr << "import-osim: --fit-target '" << fit_target
                   << "': expected a number in (0, 1]\n";
+        return kExitInput;
+      }
+    } else if (a == "--passive-moments") {
+      if (!value(passive)) {
+        std::cerr << kUsage;
+        return kExitInput;
+      }
+      if (passive != "anderson1999") {
+        std::cerr << "import-osim: --passive-moments '" << passive
+                  << "': unknown set; expected anderson1999\n";
         return kExitInput;
       }
     } else if (a == "--no-fit") {
@@ -127,6 +140,8 @@ int cmdImportOsim(const Args& args) {
       c.command += " --fit-target " + fit_target;
       c.fit_target = std::strtod(fit_target.c_str(), nullptr);
     }
+    if (!passive.empty()) c.command += " --passive-moments " + passive;
+    c.passive_moments = passive;
     const bodies::ModelDescription d =
         bodies::convertOsimModel(c, [](const std::string& l) {
           std::cerr << "import-osim: " << l << "\n";

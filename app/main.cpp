@@ -35,6 +35,7 @@ const char* const kUsage =
     "  simulate MODEL.yaml forward-simulate a model with given excitations (CVODES)\n"
     "  import-osim IN.osim convert an OpenSim model to a dynopt model file\n"
     "  model fit-paths M   fit a model file's stale path surrogates and store them in it\n"
+    "  model equilibrium M static start state of a pose (minimal activations), a task fragment\n"
     "  speech metrics DIR  post-process jaw-cycle results (speech_metrics.json, speech/README.md)\n"
     "  report DIR          write DIR/report.html: summary, plots, animation (run or sweep folder)\n"
     "\n"

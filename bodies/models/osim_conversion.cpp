@@ -11,6 +11,7 @@
 #include "bodies/models/model_file.hpp"
 #include "bodies/models/model_paths.hpp"
 #include "bodies/models/osim_import.hpp"
+#include "bodies/models/passive_moments.hpp"
 #include "engine/config/config_io.hpp"
 #include "engine/core/error.hpp"
 #include "engine/core/names.hpp"
@@ -132,6 +133,8 @@ ModelDescription convertOsimModel(const OsimConversion& c,
                       fs::path(c.contacts_from).filename().string() +
                       " (converted to exponent 1.5, see osim_import.hpp).");
   }
+  if (!c.passive_moments.empty())
+    d.notes.push_back(addPassiveJointMoments(d, c.passive_moments));
   if (!d.muscles.empty()) d.notes.push_back(slowTwitchNote(d));
   for (const std::string& w : r.warnings) log("warning: " + w);
   if (c.fit) {

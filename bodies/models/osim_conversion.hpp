@@ -44,6 +44,9 @@ struct OsimConversion {
   std::string contacts_from;       ///< an .osim whose contact spheres are added ("" = none)
   std::vector<FitRangeOverride> fit_ranges;
   std::optional<double> fit_target;  ///< path_fitting.target_fraction, in (0, 1]
+  /// A published set of passive joint moments added as coordinate_limits ("" = none;
+  /// anderson1999, passive_moments.hpp).
+  std::string passive_moments;
   bool fit = true;                   ///< fit the path surrogates (else the file has none)
 };
 
