@@ -42,9 +42,11 @@ std::string modelDifference(const ModelDescription& a, const ModelDescription& b
     D.eq(p + ".joint.name", j.name, k.name);
     D.eq(p + ".joint.type", j.type, k.type);
     D.eq(p + ".joint.parent_frame.rotation", j.parent_frame.rotation, k.parent_frame.rotation);
-    D.eq(p + ".joint.parent_frame.translation", j.parent_frame.translation, k.parent_frame.translation);
+    D.eq(p + ".joint.parent_frame.translation", j.parent_frame.translation,
+         k.parent_frame.translation);
     D.eq(p + ".joint.child_frame.rotation", j.child_frame.rotation, k.child_frame.rotation);
-    D.eq(p + ".joint.child_frame.translation", j.child_frame.translation, k.child_frame.translation);
+    D.eq(p + ".joint.child_frame.translation", j.child_frame.translation,
+         k.child_frame.translation);
     D.eq(p + ".joint.coordinates.size", j.coordinates.size(), k.coordinates.size());
     for (std::size_t c = 0; c < j.coordinates.size() && !D.done(); ++c) {
       const std::string cp = p + ".joint.coordinates[" + std::to_string(c) + "]";
@@ -83,11 +85,13 @@ std::string modelDifference(const ModelDescription& a, const ModelDescription& b
     D.eq(p + ".tendon_slack_length", u.tendon_slack_length, v.tendon_slack_length);
     D.eq(p + ".pennation_at_optimal", u.pennation_at_optimal, v.pennation_at_optimal);
     D.eq(p + ".max_contraction_velocity", u.max_contraction_velocity, v.max_contraction_velocity);
-    D.eq(p + ".tendon_strain_at_max_force", u.tendon_strain_at_max_force, v.tendon_strain_at_max_force);
+    D.eq(p + ".tendon_strain_at_max_force", u.tendon_strain_at_max_force,
+         v.tendon_strain_at_max_force);
     D.eq(p + ".shift_tendon_curve", u.shift_tendon_curve, v.shift_tendon_curve);
     D.eq(p + ".fiber_damping", u.fiber_damping, v.fiber_damping);
     D.eq(p + ".activation_time_constant", u.activation_time_constant, v.activation_time_constant);
-    D.eq(p + ".deactivation_time_constant", u.deactivation_time_constant, v.deactivation_time_constant);
+    D.eq(p + ".deactivation_time_constant", u.deactivation_time_constant,
+         v.deactivation_time_constant);
     D.eq(p + ".activation_smoothing", u.activation_smoothing, v.activation_smoothing);
     D.eq(p + ".slow_twitch_fraction", x.slow_twitch_fraction, y.slow_twitch_fraction);
     D.eq(p + ".specific_tension", x.specific_tension, y.specific_tension);

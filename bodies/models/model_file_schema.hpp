@@ -257,7 +257,8 @@ struct PathPointCfg {
   void visit(V& v) {
     v("body", body, "-", "body the point is fixed in", {.required = true});
     v("location", location, "m", "body frame (components given by moving splines ignored)");
-    v("conditional", conditional, "-", "makes the point conditional (OpenSim ConditionalPathPoint)");
+    v("conditional", conditional, "-",
+      "makes the point conditional (OpenSim ConditionalPathPoint)");
     v("moving", moving, "-", "makes the point moving (OpenSim MovingPathPoint)");
   }
   void validate(const ConfigChecker& c) const {
@@ -323,13 +324,15 @@ struct ContactParamsCfg {
     v("dissipation", p.dissipation, "s/m", "c", {.min = 0.0});
     v("penetration_smoothing", p.penetration_smoothing, "m", "w",
       {.min = 0.0, .min_exclusive = true});
-    v("damping_smoothing", p.damping_smoothing, "-", "epsilon", {.min = 0.0, .min_exclusive = true});
+    v("damping_smoothing", p.damping_smoothing, "-", "epsilon",
+      {.min = 0.0, .min_exclusive = true});
     v("static_friction", p.static_friction, "-", "mu_s", {.min = 0.0});
     v("dynamic_friction", p.dynamic_friction, "-", "mu_d", {.min = 0.0});
     v("viscous_friction", p.viscous_friction, "s/m", "mu_v", {.min = 0.0});
     v("transition_velocity", p.transition_velocity, "m/s", "v_t",
       {.min = 0.0, .min_exclusive = true});
-    v("slip_regularisation", p.slip_regularisation, "m/s", "eta", {.min = 0.0, .min_exclusive = true});
+    v("slip_regularisation", p.slip_regularisation, "m/s", "eta",
+      {.min = 0.0, .min_exclusive = true});
     v("radius", p.radius, "m", "sphere radius (0: point)", {.min = 0.0});
     v("ground_height", p.ground_height, "m", "height h of the ground plane y = h");
   }

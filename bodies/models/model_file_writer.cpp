@@ -137,7 +137,8 @@ std::string modelToYaml(const ModelDescription& d) {
         PathPointCfg pc;
         pc.body = s.body;
         pc.location = fromVec3(s.location);
-        if (s.conditional) pc.conditional = ConditionalCfg{s.coordinate, {s.range_min, s.range_max}};
+        if (s.conditional)
+          pc.conditional = ConditionalCfg{s.coordinate, {s.range_min, s.range_max}};
         if (s.moving) {
           MovingCfg mv;
           mv.coordinate = s.coordinate;
@@ -173,7 +174,8 @@ std::string modelToYaml(const ModelDescription& d) {
   }
   if (!d.coordinate_limits.empty()) {
     ConfigNode lim = ConfigNode::makeSequence();
-    for (const CoordinateLimitSpec& s : d.coordinate_limits) lim.push(writeStruct(CoordinateLimitCfg{s}));
+    for (const CoordinateLimitSpec& s : d.coordinate_limits)
+      lim.push(writeStruct(CoordinateLimitCfg{s}));
     root.set("coordinate_limits", lim);
   }
   if (!d.markers.empty()) {
