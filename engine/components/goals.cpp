@@ -226,6 +226,7 @@ PathConstraint buildPathBounds(const PathBoundsConfig& c, const GoalContext& ctx
   pc.fn = quantityFunction(plant, q, pc.name);
   pc.lower.assign(q.size(), c.lower);
   pc.upper.assign(q.size(), c.upper);
+  pc.at_final = c.at_final;
   return pc;
 }
 

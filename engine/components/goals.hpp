@@ -164,6 +164,7 @@ struct PathBoundsConfig {
   std::string variable;
   double lower = -kInf;
   double upper = kInf;
+  bool at_final = true;
   template <class V>
   void visit(V& v) {
     v("name", name, "-", "label (empty = bounds:<variable>)");
@@ -171,6 +172,9 @@ struct PathBoundsConfig {
       {.required = true});
     v("lower", lower, "SI", "lower bound at every mesh point (-.inf = none)");
     v("upper", upper, "SI", "upper bound at every mesh point (.inf = none)");
+    v("at_final", at_final, "-",
+      "also at the final time tf (false: every mesh point but the last, e.g. a ground force "
+      "that stays positive until a lift-off at tf)");
   }
   void validate(const ConfigChecker& c) const { validateBounds(c, lower, upper); }
   bool operator==(const PathBoundsConfig&) const = default;

@@ -43,6 +43,9 @@ struct PathConstraint {
   std::string name;
   PointFunctionPtr fn;  ///< point layout
   std::vector<double> lower, upper;
+  /// Also imposed at the final grid point (false: every point but the last, e.g. a contact
+  /// force that must stay positive until a lift-off at tf).
+  bool at_final = true;
 };
 
 class Plant {

@@ -116,7 +116,7 @@ DirectCollocation::DirectCollocation(const Problem& problem, const CollocationOp
 
   // ---- path constraints at mesh points ----------------------------------------------------
   for (const auto& pc : problem_.path_constraints)
-    for (int k = 0; k <= N; ++k) {
+    for (int k = 0; k <= (pc.at_final ? N : N - 1); ++k) {
       const int e = nlp.addEval(pc.fn, pointInputs(mesh_point_[k]));
       for (int r = 0; r < pc.fn->numOutputs(); ++r) {
         const int a = nlp.addAggregate(1.0);

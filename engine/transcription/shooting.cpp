@@ -188,11 +188,13 @@ ShootingTranscription::Impl::Impl(const Problem& problem, const ShootingOptions&
       const FnUse& use = *path_fns_.back();
       for (int c = 0; c < num_path_sites_; ++c) {
         pointSite(checks_[c], false, w, dw);
+        // the last site is tf: without at_final its rows stay, unbounded (same row layout)
+        const bool free_row = !pc.at_final && c == num_path_sites_ - 1;
         for (int r = 0; r < pc.fn->numOutputs(); ++r) {
           std::set<int> cols;
           use.rowDerivatives(r, dw, [&](int col, double) { cols.insert(col); });
           addRow("path/" + pc.name + "[" + std::to_string(r) + "]@" + std::to_string(c),
-                 pc.lower[r], pc.upper[r], cols);
+                 free_row ? -kInf : pc.lower[r], free_row ? kInf : pc.upper[r], cols);
         }
       }
     }

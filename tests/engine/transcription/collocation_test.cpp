@@ -132,3 +132,32 @@ TEST(PointConstraint, InteriorEventIsImposed) {
               192.0 * 1e-8);
   EXPECT_THROW(DirectCollocation(p, {CollocationScheme::Trapezoidal, 7}), InputError);
 }
+
+TEST(PathConstraintAtFinal, LeftOutAtTheLastMeshPointOnly) {
+  // Rest-to-rest transfer x: 0 -> 1 with the path bound x <= 0.5. Imposed at every mesh point
+  // it contradicts x(tf) = 1 (infeasible); with at_final = false it holds at points 0..N-1 and
+  // the last interval makes the rest of the transfer.
+  for (const bool at_final : {true, false}) {
+    Problem p = known::doubleIntegrator();
+    const auto pl = p.plant->pointLayout();
+    PathConstraint pc{"x_max", makeLinearFunction(pl.size(), {{0.0, {{pl.x(0), 1.0}}}}, "x"),
+                      {-kInf}, {0.5}};
+    pc.at_final = at_final;
+    p.path_constraints.push_back(pc);
+    const int N = 5;  // the last interval (0.2 s) covers x: 0.5 -> 1 within |u| <= 50
+    DirectCollocation dc(p, {CollocationScheme::Trapezoidal, N});
+    DirectCollocation plain(known::doubleIntegrator(), {CollocationScheme::Trapezoidal, N});
+    EXPECT_EQ(dc.nlp().numConstraints(), plain.nlp().numConstraints() + (at_final ? N + 1 : N));
+    IpoptOptions o = tight(HessianMode::Exact);
+    o.max_iterations = 200;
+    const auto r = IpoptSolver(o).solve(dc.nlp());
+    if (at_final) {
+      EXPECT_FALSE(r.converged());
+      continue;
+    }
+    ASSERT_TRUE(r.converged()) << r.ipopt_message;
+    const Trajectory t = dc.unpack(r.z.data());
+    for (int k = 0; k < N; ++k) EXPECT_LE(t.states(k, 0), 0.5 + 1e-7) << "point " << k;
+    EXPECT_NEAR(t.states(N, 0), 1.0, 1e-7);
+  }
+}

@@ -166,3 +166,27 @@ TEST(ShootingKnownAnswers, BrysonDenhamPathConstraint) {
   EXPECT_NEAR(r.objective, 4.0, 4.0 * 1e-4);
   EXPECT_LT(st.maxViolation(r.z.data()), 1e-6);
 }
+
+TEST(ShootingKnownAnswers, PathConstraintAtFinalFreesTheLastSite) {
+  // The same rows either way; without at_final the rows of the last site (tf) are unbounded.
+  for (const bool at_final : {true, false}) {
+    Problem p = known::brysonDenham();
+    p.path_constraints[0].at_final = at_final;
+    ShootingOptions o;
+    o.intervals = 3;
+    ShootingTranscription st(p, o);
+    Nlp& nlp = st.nlp();
+    const int n = nlp.numVariables(), m = nlp.numConstraints();
+    std::vector<double> zl(n), zu(n), gl(m), gu(m);
+    nlp.bounds(zl.data(), zu.data(), gl.data(), gu.data());
+    int bounded = 0, last = -1;
+    for (int i = 0; i < m; ++i)
+      if (nlp.constraintName(i).rfind("path/x_max", 0) == 0) {
+        last = i;
+        bounded += gu[i] < 1e19 ? 1 : 0;  // Ipopt's infinity is 1e19
+      }
+    ASSERT_GE(last, 0);
+    EXPECT_EQ(bounded, at_final ? 4 : 3);  // sites: 3 interval starts and tf
+    EXPECT_EQ(gu[last] < 1e19, at_final);
+  }
+}

@@ -1,0 +1,93 @@
+# Maximum-height squat jump, planar companion of squat_jump.yaml (Pandy & Anderson 2000;
+# Anderson & Pandy 1999, Comput Methods Biomech Biomed Eng 2:201-231), on the 10-dof,
+# 18-muscle sagittal model (configs/models/planar_10dof_18mus.yaml), for the tests and as a
+# continuation start.
+#
+# The body starts at rest in a static squat (squat_start_planar.yaml) and finds the
+# excitations that send its centre of mass (COM) as high as possible: the cost is
+# -com/apex_height at tf, the COM height plus the ballistic rise max(v_y, 0)^2 / (2 g) it will
+# reach after lift-off. The push ends at lift-off: every contact sphere at least 0.5 mm above
+# the ground at tf (so the vertical ground force there is ~0), while the toes stay pressed
+# into the ground at every earlier mesh point (no flight phase, no "hovering", inside the
+# push). Left and right excitations are identical (tied_controls). The trunk of
+# this model has no muscles: lumbar_extension is driven by a reserve (100 N m per unit,
+# |tau| <= 2), with a small effort cost; the 3-D task has no reserve.
+#
+#   dynopt run configs/jump/squat_jump_planar.yaml -o results/jump_planar
+#   dynopt jump metrics results/jump_planar      (also run automatically after a solve)
+#
+# Start state (squat_start_planar.yaml), from the squat of the DynamicJumper model's
+# OptimalJump_IntialStates.sto (pelvis height 0.709 m, pelvis tilt -0.435 rad, hip flexion
+# 76 deg, knee -80 deg, lumbar -10 deg) with the ankles free to find flat feet:
+#   dynopt model equilibrium ../models/planar_10dof_18mus.yaml --q pelvis_ty=0.709 \
+#     --q pelvis_tilt=-0.435 --q hip_flexion_r=1.3265 --q hip_flexion_l=1.3265 \
+#     --q knee_angle_r=-1.3963 --q knee_angle_l=-1.3963 --q ankle_angle_r=0.5 \
+#     --q ankle_angle_l=0.5 --q lumbar_extension=-0.1745 --start-activation 0.05 \
+#     --reserve lumbar_extension --free 'pelvis_t?' --free 'ankle*' -o squat_start_planar.yaml
+# Guess (squat_jump_planar_guess.sto): a forward simulation, not an optimisation, of the
+# extensors ramped to full excitation from the start state until lift-off:
+#   dynopt jump guess squat_jump_planar.yaml -o squat_jump_planar_guess.sto
+name: squat_jump_planar
+plant:
+  type: musculoskeletal
+  model: ../models/planar_10dof_18mus.yaml
+  reserve_coordinates: [lumbar_extension]
+  reserve_optimal_force: 100.0
+  reserve_bound: 2.0
+  min_excitation: 0.01
+  # accelerations as controls, inverse-dynamics residual as a constraint (Falisse et al. 2019):
+  # converged where forward dynamics oscillated on this task
+  implicit_multibody: true
+  acceleration_bound: 3000.0
+problem:
+  include: squat_start_planar.yaml
+  time: {initial: 0.0, final: [0.1, 1.0]}
+  bounds:
+    "q/knee_angle_*": [-2.0, 0.15]   # rad: no hyperextension beyond 8.6 deg
+    # normalised tendon forces: the De Groote 2016 tendon curve is slightly negative below the
+    # slack length (down to about -0.02), and several tendons are slack in the squat
+    "ft/*": [-0.05, 5.0]
+  tied_controls:
+    - {from: "e/*_r", to: "e/*_l"}
+  guess:
+    file: squat_jump_planar_guess.sto
+    values: {"tau/lumbar_extension": 0.53}
+  costs:
+    - {name: apex_height, type: endpoint_value, variable: com/apex_height, at: final,
+       weight: -1.0}
+    - {name: trunk_reserve, type: control_effort, controls: "tau/*", weight: 0.01}
+    - {name: excitation_effort, type: control_effort, controls: "e/*", weight: 0.001}
+  path_constraints:
+    # no flight before tf: the front contact sphere of each foot (on the toes) keeps at least
+    # 0.2 mm of penetration (>= 13 N) at every mesh point but the last; a geometric bound keeps
+    # its gradient where a bound on the ground force would have none once a foot is up
+    - {name: toe_contact_r, type: bounds, variable: contact_clearance/r_toe, upper: -0.0002,
+       at_final: false}
+    - {name: toe_contact_l, type: bounds, variable: contact_clearance/l_toe, upper: -0.0002,
+       at_final: false}
+  endpoint_constraints:
+    # lift-off at tf: every contact sphere of both feet at least 0.5 mm above the ground
+    - {type: endpoint_value, variable: contact_clearance/r_heel_lat, lower: 0.0005}
+    - {type: endpoint_value, variable: contact_clearance/r_heel_med, lower: 0.0005}
+    - {type: endpoint_value, variable: contact_clearance/r_toe_lat, lower: 0.0005}
+    - {type: endpoint_value, variable: contact_clearance/r_toe_med, lower: 0.0005}
+    - {type: endpoint_value, variable: contact_clearance/r_toe, lower: 0.0005}
+    - {type: endpoint_value, variable: contact_clearance/l_heel_lat, lower: 0.0005}
+    - {type: endpoint_value, variable: contact_clearance/l_heel_med, lower: 0.0005}
+    - {type: endpoint_value, variable: contact_clearance/l_toe_lat, lower: 0.0005}
+    - {type: endpoint_value, variable: contact_clearance/l_toe_med, lower: 0.0005}
+    - {type: endpoint_value, variable: contact_clearance/l_toe, lower: 0.0005}
+transcription:
+  type: trapezoidal
+  intervals: 50
+solver:
+  type: ipopt
+  hessian: limited_memory
+  max_iterations: 3000
+  tolerance: 1e-6
+  constraint_tolerance: 1e-6
+  acceptable_tolerance: 1e-4
+  ipopt:
+    bound_push: "1e-8"
+    bound_frac: "1e-8"
+    acceptable_iter: "10"
