@@ -8,6 +8,7 @@
 #include "engine/config/registry.hpp"
 #include "engine/core/error.hpp"
 #include "tasks/jump/jump_guess.hpp"
+#include "tasks/jump/jump_resimulation.hpp"
 
 namespace dynopt::app {
 
@@ -102,17 +103,39 @@ int guessCommand(const Args& a) {
   return kExitOk;
 }
 
+int resimulateCommand(const Args& a) {
+  if (a.size() != 1 || a[0] == "-h" || a[0] == "--help") {
+    std::cout << "usage: dynopt jump resimulate DIR\n\n"
+                 "Forward-simulates (CVODES) the controls of a solved jump (a dynopt run folder)\n"
+                 "from its initial state to its final time and compares the apex height\n"
+                 "com/apex_height(tf) with the solution's (m). Exit codes: 0 done, 2 bad input,\n"
+                 "3 the integration failed.\n";
+    return a.size() == 1 ? kExitOk : kExitInput;
+  }
+  RegistrySet reg;
+  registerAll(reg);
+  const tasks::JumpResimulation r = tasks::resimulateJump(a[0], reg);
+  std::printf("%s: tf %.4f s, apex %.4f m (solution) vs %.4f m (re-simulation): difference "
+              "%+.4f m; largest coordinate difference %.4g (%s)%s%s\n",
+              a[0].c_str(), r.final_time, r.apex_solution, r.apex_resimulated, r.apex_difference,
+              r.max_coordinate_difference, r.worst_coordinate.c_str(),
+              r.completed ? "" : "; FAILED: ", r.failure.c_str());
+  return r.completed ? kExitOk : 3;
+}
+
 }  // namespace
 
 int cmdJump(const Args& args) {
   static const char* usage =
-      "usage: dynopt jump guess TASK.yaml -o GUESS.sto   (dynopt jump guess --help)\n";
+      "usage: dynopt jump guess TASK.yaml -o GUESS.sto   (dynopt jump guess --help)\n"
+      "       dynopt jump resimulate DIR                  (dynopt jump resimulate --help)\n";
   if (args.empty() || args[0] == "-h" || args[0] == "--help") {
     std::cout << usage;
     return args.empty() ? kExitInput : kExitOk;
   }
   const Args rest(args.begin() + 1, args.end());
   if (args[0] == "guess") return guessCommand(rest);
+  if (args[0] == "resimulate") return resimulateCommand(rest);
   throw InputError("jump: unknown subcommand '" + args[0] + "' (dynopt jump --help)");
 }
 

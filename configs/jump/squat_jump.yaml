@@ -30,7 +30,9 @@
 #     --q subtalar_angle_l=0.2487 --q lumbar_extension=-0.1745 --start-activation 0.05 \
 #     --free 'pelvis_t?' --free pelvis_tilt --free 'mtp*' --free 'subtalar*' \
 #     --free 'hip_rotation*' --free-weight 1 -o squat_start.yaml
-# Guess (squat_jump_guess.sto): see GUESS below.
+# Guess (squat_jump_guess.sto): a forward simulation, not an optimisation, of the extensors
+# ramped to full excitation from the start state until lift-off:
+#   dynopt jump guess squat_jump.yaml --step 0.0025 -o squat_jump_guess.sto
 name: squat_jump
 plant:
   type: musculoskeletal
@@ -64,6 +66,10 @@ problem:
        weight: -1.0}
     - {name: excitation_effort, type: control_effort, controls: "e/*", weight: 0.001}
   path_constraints:
+    # a squat jump: the push starts from the static squat without a countermovement (the
+    # definition of the task in jump experiments); without it the optimiser pumps energy into
+    # the contact and joint springs with repeated dips over the whole time window
+    - {name: no_countermovement, type: bounds, variable: com_velocity/y, lower: 0.0}
     # no flight before tf: the front contact sphere of each foot (on the toes) keeps at least
     # 0.2 mm of penetration (>= 13 N) at every mesh point but the last; a geometric bound keeps
     # its gradient where a bound on the ground force would have none once a foot is up
@@ -71,6 +77,11 @@ problem:
        at_final: false}
     - {name: toe_contact_l, type: bounds, variable: contact_clearance/l_toe, upper: -0.0002,
        at_final: false}
+    # no contact sphere deeper than 3 mm in the ground (~780 N per sphere): the collocation
+    # mesh cannot follow the contact springs' ringing beyond that, and without the bound the
+    # optimiser gains height from the discretisation (measured: re-simulated apex 6.0 cm
+    # below the solution's at 100 intervals without it, 3.9 cm with it)
+    - {name: penetration, type: bounds, variable: "contact_clearance/*", lower: -0.003}
   endpoint_constraints:
     # lift-off at tf: every contact sphere of both feet at least 0.5 mm above the ground
     - {type: endpoint_value, variable: contact_clearance/r_heel_lat, lower: 0.0005}
@@ -85,10 +96,11 @@ problem:
     - {type: endpoint_value, variable: contact_clearance/l_toe, lower: 0.0005}
 transcription:
   type: trapezoidal
-  intervals: 50
+  intervals: 100
 solver:
   type: ipopt
   hessian: limited_memory
+  limited_memory_max_history: 30   # 6 (Ipopt's default): unstable near the optimum
   max_iterations: 3000
   tolerance: 1e-6
   constraint_tolerance: 1e-6

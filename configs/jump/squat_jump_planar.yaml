@@ -26,7 +26,7 @@
 #     --reserve lumbar_extension --free 'pelvis_t?' --free 'ankle*' -o squat_start_planar.yaml
 # Guess (squat_jump_planar_guess.sto): a forward simulation, not an optimisation, of the
 # extensors ramped to full excitation from the start state until lift-off:
-#   dynopt jump guess squat_jump_planar.yaml -o squat_jump_planar_guess.sto
+#   dynopt jump guess squat_jump_planar.yaml --step 0.0025 -o squat_jump_planar_guess.sto
 name: squat_jump_planar
 plant:
   type: musculoskeletal
@@ -58,6 +58,10 @@ problem:
     - {name: trunk_reserve, type: control_effort, controls: "tau/*", weight: 0.01}
     - {name: excitation_effort, type: control_effort, controls: "e/*", weight: 0.001}
   path_constraints:
+    # a squat jump: the push starts from the static squat without a countermovement (the
+    # definition of the task in jump experiments); without it the optimiser pumps energy into
+    # the contact and joint springs with repeated dips over the whole time window
+    - {name: no_countermovement, type: bounds, variable: com_velocity/y, lower: 0.0}
     # no flight before tf: the front contact sphere of each foot (on the toes) keeps at least
     # 0.2 mm of penetration (>= 13 N) at every mesh point but the last; a geometric bound keeps
     # its gradient where a bound on the ground force would have none once a foot is up
@@ -65,6 +69,11 @@ problem:
        at_final: false}
     - {name: toe_contact_l, type: bounds, variable: contact_clearance/l_toe, upper: -0.0002,
        at_final: false}
+    # no contact sphere deeper than 3 mm in the ground (~780 N per sphere): the collocation
+    # mesh cannot follow the contact springs' ringing beyond that, and without the bound the
+    # optimiser gains height from the discretisation (measured: re-simulated apex 6.0 cm
+    # below the solution's at 100 intervals without it, 3.9 cm with it)
+    - {name: penetration, type: bounds, variable: "contact_clearance/*", lower: -0.003}
   endpoint_constraints:
     # lift-off at tf: every contact sphere of both feet at least 0.5 mm above the ground
     - {type: endpoint_value, variable: contact_clearance/r_heel_lat, lower: 0.0005}
@@ -79,10 +88,11 @@ problem:
     - {type: endpoint_value, variable: contact_clearance/l_toe, lower: 0.0005}
 transcription:
   type: trapezoidal
-  intervals: 50
+  intervals: 100
 solver:
   type: ipopt
   hessian: limited_memory
+  limited_memory_max_history: 30   # 6 (Ipopt's default): unstable near the optimum
   max_iterations: 3000
   tolerance: 1e-6
   constraint_tolerance: 1e-6

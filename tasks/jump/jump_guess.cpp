@@ -7,8 +7,8 @@
 
 #include "engine/core/error.hpp"
 #include "engine/core/names.hpp"
-#include "engine/integration/cvodes_integrator.hpp"
 #include "engine/io/atomic_file.hpp"
+#include "tasks/jump/explicit_rollout.hpp"
 #include "tasks/musculoskeletal/register_musculoskeletal.hpp"
 
 namespace dynopt::tasks {
@@ -62,19 +62,9 @@ JumpGuess makeJumpGuess(const LoadedTask& task, const RegistrySet& reg,
   (void)reg;
   const TaskConfig& c = task.config;
   const SourceMap& marks = task.marks;
-  if (c.plant.type != "musculoskeletal")
-    marks.fail("plant.type", "jump guess: expected a musculoskeletal plant, not '" +
-                                 c.plant.type + "'");
   if (!(opt.ramp_s > 0.0 && opt.max_duration > opt.ramp_s && opt.output_step > 0.0))
     throw InputError("jump guess: need 0 < ramp < max duration and a positive output step");
-  // the explicit plant of the task's model and options (its controls: e/ and tau/)
-  MusculoskeletalPlantConfig pc = c.plant.as<MusculoskeletalPlantConfig>();
-  pc.implicit_multibody = false;
-  PlantContext ctx;
-  ctx.marks = &marks;
-  ctx.path = "plant";
-  ctx.base_dir = task.file.parent_path();
-  const MusculoskeletalSetup setup = buildMusculoskeletalSetup(pc, ctx);
+  const MusculoskeletalSetup setup = explicitTaskSetup(task, task.file.parent_path());
   const auto& plant = *setup.plant;
   const int nq = plant.numCoordinates(), nm = plant.numMuscles();
   const int nx = plant.numStates(), nu = plant.numControls();
@@ -83,20 +73,16 @@ JumpGuess makeJumpGuess(const LoadedTask& task, const RegistrySet& reg,
   for (auto& q : coords) q = q.substr(2);  // "q/<coordinate>"
 
   // start state: the task's fixed initial values over the default resting state
-  const double e_min = pc.min_excitation;
-  const Eigen::VectorXd q_default = Eigen::VectorXd::Zero(nq);
-  Eigen::VectorXd x = restingState(setup, q_default, Eigen::VectorXd::Constant(nm, e_min));
-  std::vector<bool> fixed(nx, false);
-  for (int i = 0; i < nx; ++i)
-    if (const Interval* iv = lastMatch(c.problem.initial, sn[i]);
-        iv && iv->lower == iv->upper) {
-      x[i] = iv->lower;
-      fixed[i] = true;
-    }
-  for (int i = 0; i < nq; ++i)
-    if (!fixed[i])
+  const double e_min = c.plant.as<MusculoskeletalPlantConfig>().min_excitation;
+  Eigen::VectorXd x =
+      restingState(setup, Eigen::VectorXd::Zero(nq), Eigen::VectorXd::Constant(nm, e_min));
+  for (int i = 0; i < nx; ++i) {
+    const Interval* iv = lastMatch(c.problem.initial, sn[i]);
+    if (iv && iv->lower == iv->upper) x[i] = iv->lower;
+    else if (i < nq)
       marks.fail("problem.initial", "jump guess: the start state must fix every coordinate (" +
                                         sn[i] + " is free)");
+  }
 
   // the excitation pattern
   const Eigen::VectorXd s = extensorMomentArms(setup, x.head(nq), coords);
@@ -106,15 +92,13 @@ JumpGuess makeJumpGuess(const LoadedTask& task, const RegistrySet& reg,
   u.tau = {0.0, opt.ramp_s / T, 1.0};
   u.values = Eigen::MatrixXd::Zero(3, nu);
   for (int j = 0; j < nu; ++j) {
-    const std::string& name = cn[j];
     if (j < nm) {
-      const double a0 = x[2 * nq + j];
       const bool ext = s[j] > 0.0;
-      if (ext) g.extensors.push_back(name.substr(2));
-      u.values(0, j) = std::clamp(a0, e_min, 1.0);
+      if (ext) g.extensors.push_back(cn[j].substr(2));
+      u.values(0, j) = std::clamp(x[2 * nq + j], e_min, 1.0);
       u.values(1, j) = u.values(2, j) = ext ? 1.0 : e_min;
     } else {
-      const double* v = lastMatch(c.problem.guess.values, name);
+      const double* v = lastMatch(c.problem.guess.values, cn[j]);
       u.values.col(j).setConstant(v ? *v : 0.0);
     }
   }
@@ -126,91 +110,51 @@ JumpGuess makeJumpGuess(const LoadedTask& task, const RegistrySet& reg,
     log(os.str());
   }
 
-  // outputs watched during the rollout
+  // lift-off: every contact sphere above the ground
   std::vector<std::string> watch;
   for (const auto& o : plant.outputNames())
     if (o.rfind("contact_clearance/", 0) == 0) watch.push_back(o);
-  if (watch.empty())
-    marks.fail("plant.model", "jump guess: the model has no ground contacts");
-  const std::vector<std::string> com = {"com/y", "com_velocity/y"};
-  const auto out_fn = plant.outputs(watch);
-  const auto com_fn = plant.outputs(com);
-  const auto dyn = plant.dynamics();
-  auto out_ws = out_fn->createWorkspace();
-  auto com_ws = com_fn->createWorkspace();
-  auto dyn_ws = dyn->createWorkspace();
-
-  CvodesOptions co;
-  co.rtol = 1e-6;
-  co.atol = 1e-8;
-  CvodesIntegrator integ(dyn, {}, nx, nu, 0, co);
-  const auto controlAt = [&](double t) {
-    Eigen::VectorXd uu(nu);
-    const double tau = t / T;
-    for (int j = 0; j < nu; ++j)
-      uu[j] = tau <= u.tau[1]
-                  ? u.values(0, j) + (u.values(1, j) - u.values(0, j)) * tau / u.tau[1]
-                  : u.values(1, j);
-    return uu;
-  };
-  const auto pointInput = [&](double t, const Eigen::VectorXd& xx, const Eigen::VectorXd& uu) {
-    std::vector<double> w(1 + nx + nu);
-    w[0] = t;
-    for (int i = 0; i < nx; ++i) w[1 + i] = xx[i];
-    for (int j = 0; j < nu; ++j) w[1 + nx + j] = uu[j];
-    return w;
-  };
+  if (watch.empty()) marks.fail("plant.model", "jump guess: the model has no ground contacts");
+  const auto clear_fn = plant.outputs(watch);
+  auto clear_ws = clear_fn->createWorkspace();
+  std::vector<double> clear(watch.size());
+  const Rollout r = rollout(plant, x, u, T, opt.output_step,
+                            [&](double, const std::vector<double>& w) {
+                              clear_fn->eval(clear_ws.get(), w.data(), clear.data());
+                              return *std::min_element(clear.begin(), clear.end()) > 0.0;
+                            });
+  if (r.failed) throw InputError("jump guess: the rollout failed: " + r.failure);
 
   std::vector<std::string> cols = {"time"};
   cols.insert(cols.end(), sn.begin(), sn.end());
   cols.insert(cols.end(), cn.begin(), cn.end());
   for (const auto& q : coords) cols.push_back("qdd/" + q);
-  std::vector<Eigen::VectorXd> rows;
-  double t = 0.0;
-  bool lifted = false;
-  std::vector<double> clear(watch.size()), xdot(nx), cv(2);
-  while (true) {
-    const Eigen::VectorXd uu = controlAt(t);
-    const auto w = pointInput(t, x, uu);
-    dyn->eval(dyn_ws.get(), w.data(), xdot.data());
-    out_fn->eval(out_ws.get(), w.data(), clear.data());
-    com_fn->eval(com_ws.get(), w.data(), cv.data());
-    Eigen::VectorXd row(cols.size());
-    row[0] = t;
-    row.segment(1, nx) = x;
-    row.segment(1 + nx, nu) = uu;
-    for (int i = 0; i < nq; ++i) row[1 + nx + nu + i] = xdot[nq + i];
-    rows.push_back(row);
-    if (rows.size() == 1) g.com_height_start = cv[0];
-    g.com_velocity_liftoff = cv[1];
-    if (t > 0.0 && *std::min_element(clear.begin(), clear.end()) > 0.0) {
-      lifted = true;
-      break;
-    }
-    if (t + 0.5 * opt.output_step > T) break;
-    IntegrationRequest req;
-    req.duration = T;
-    req.tau_a = t / T;
-    req.tau_b = std::min(1.0, (t + opt.output_step) / T);
-    req.x_a = x;
-    req.p = Eigen::VectorXd(0);
-    try {
-      x = integ.integrate(req, u).x_b;
-    } catch (const CvodesError& e) {
-      throw InputError("jump guess: the rollout failed at t = " + formatNumber(t) + " s: " +
-                       e.what());
-    }
-    t = req.tau_b * T;
-  }
-  g.lifted_off = lifted;
-  g.liftoff_time = t;
+  const int rows = static_cast<int>(r.time.size());
   g.table.columns = cols;
-  g.table.data.resize(static_cast<int>(rows.size()), static_cast<int>(cols.size()));
-  for (size_t r = 0; r < rows.size(); ++r) g.table.data.row(static_cast<int>(r)) = rows[r];
+  g.table.data.resize(rows, static_cast<int>(cols.size()));
+  for (int k = 0; k < rows; ++k) {
+    g.table.data(k, 0) = r.time[k];
+    g.table.data.row(k).segment(1, nx) = r.x[k].transpose();
+    g.table.data.row(k).segment(1 + nx, nu) = r.u[k].transpose();
+    g.table.data.row(k).segment(1 + nx + nu, nq) = r.xdot[k].segment(nq, nq).transpose();
+  }
+  const auto com_fn = plant.outputs({"com/y", "com_velocity/y"});
+  auto com_ws = com_fn->createWorkspace();
+  std::vector<double> w(1 + nx + nu), cv(2);
+  for (int k : {0, rows - 1}) {
+    w[0] = r.time[k];
+    for (int i = 0; i < nx; ++i) w[1 + i] = r.x[k][i];
+    for (int j = 0; j < nu; ++j) w[1 + nx + j] = r.u[k][j];
+    com_fn->eval(com_ws.get(), w.data(), cv.data());
+    if (k == 0) g.com_height_start = cv[0];
+    else g.com_velocity_liftoff = cv[1];
+  }
+  g.lifted_off = r.stopped;
+  g.liftoff_time = r.time.back();
   std::ostringstream os;
-  os << "jump guess: " << (lifted ? "lift-off at " : "NO lift-off by ") << g.liftoff_time << " s, COM height " << g.com_height_start
-     << " m at the start, vertical COM velocity " << g.com_velocity_liftoff
-     << " m/s at lift-off";
+  os << "jump guess: " << (g.lifted_off ? "lift-off at " : "NO lift-off by ") << g.liftoff_time
+     << " s, COM height " << g.com_height_start
+     << " m at the start, vertical COM velocity " << g.com_velocity_liftoff << " m/s at the end";
   log(os.str());
   return g;
 }

@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Benchmark of the squat jump (a script, not a timed test): solves the planar and/or the 3-D
+# jump task from its shipped guess REPEAT times and prints, per run, the solver status,
+# iterations, wall time and its split between NLP evaluations and Ipopt (from summary.json),
+# the apex height and the re-simulation's apex difference, then the medians.
+# Usage: scripts/bench_jump.sh [planar|3d|both] [REPEAT]      (default: planar 1)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+which=${1:-planar}
+repeat=${2:-1}
+tasks=()
+case "$which" in
+  planar) tasks=(configs/jump/squat_jump_planar.yaml) ;;
+  3d) tasks=(configs/jump/squat_jump.yaml) ;;
+  both) tasks=(configs/jump/squat_jump_planar.yaml configs/jump/squat_jump.yaml) ;;
+  *) echo "usage: scripts/bench_jump.sh [planar|3d|both] [REPEAT]" >&2; exit 2 ;;
+esac
+[ -x build/dynopt ] || { echo "bench_jump: build/dynopt missing (scripts/setup.sh)" >&2; exit 2; }
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+for t in "${tasks[@]}"; do
+  walls=()
+  for r in $(seq 1 "$repeat"); do
+    d="$out/$(basename "$t" .yaml)_$r"
+    build/dynopt run "$t" -o "$d" --set output.report=false --set solver.progress=false \
+      >/dev/null 2>"$d.log" || true
+    [ -f "$d/summary.json" ] || { echo "$t: run $r wrote no summary (see log)"; tail -3 "$d.log"; continue; }
+    line=$(node -e '
+      const s = require(process.argv[1]);
+      const t = s.time || {};
+      console.log([s.status, s.iterations, s.wall_seconds.toFixed(1),
+                   (t.nlp_evaluation_s || 0).toFixed(1), (t.ipopt_internal_s || 0).toFixed(1),
+                   (-(s.cost_terms || {}).apex_height).toFixed(4)].join(" "));' "$d/summary.json")
+    set -- $line
+    resim=$(build/dynopt jump resimulate "$d" 2>&1 | sed -n 's/.*difference \([-+0-9.]*\) m.*/\1/p')
+    printf '%s run %d: %s, %s iterations, %s s wall (NLP evaluations %s s, Ipopt %s s), apex %s m, re-simulation apex difference %s m\n' \
+      "$t" "$r" "$1" "$2" "$3" "$4" "$5" "$6" "${resim:-?}"
+    walls+=("$3")
+  done
+  if [ ${#walls[@]} -gt 0 ]; then
+    med=$(printf '%s\n' "${walls[@]}" | sort -n | awk '{a[NR]=$1} END {print (NR%2 ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2)}')
+    echo "$t: median wall time $med s over ${#walls[@]} run(s)"
+  fi
+done
