@@ -4,6 +4,7 @@
 #include "engine/components/register_engine.hpp"
 #include "speech/jaw/register_speech.hpp"
 #include "tasks/examples/register_examples.hpp"
+#include "tasks/jump/register_jump.hpp"
 #include "tasks/musculoskeletal/register_musculoskeletal.hpp"
 #include "tasks/report/register_report.hpp"
 
@@ -14,6 +15,7 @@ void registerAll(RegistrySet& reg) {
   tasks::registerExamples(reg);
   tasks::registerMusculoskeletal(reg);
   speech::registerSpeech(reg);
+  tasks::registerJump(reg);    // before the report, which shows jump_metrics.json
   tasks::registerReport(reg);  // last: post steps run in order, the report shows the others' files
 }
 

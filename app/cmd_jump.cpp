@@ -1,0 +1,88 @@
+/// \file cmd_jump.cpp
+/// `dynopt jump SUBCOMMAND ...`: a dispatch over the jump subcommands (a table, so that more
+/// can be added beside `metrics`). `dynopt jump metrics [--no-resimulation] DIR...` writes
+/// jump_metrics.json, grf.csv and jump_*.svg into each result folder
+/// (tasks::writeJumpMetrics, tasks/jump/jump_metrics.hpp) and prints one line per folder.
+/// Every folder is read and evaluated before anything is written, so a bad folder (exit 2)
+/// leaves all of them untouched.
+#include <iostream>
+#include <map>
+
+#include "app/commands.hpp"
+#include "app/register_all.hpp"
+#include "engine/config/registry.hpp"
+#include "engine/core/error.hpp"
+#include "engine/core/names.hpp"
+#include "tasks/jump/jump_metrics.hpp"
+
+namespace dynopt::app {
+
+namespace {
+
+const char* const kMetricsUsage =
+    "usage: dynopt jump metrics [--no-resimulation] DIR...\n\n"
+    "Post-processes jump result folders (dynopt run of a task whose cost names\n"
+    "com/apex_height; run automatically after such runs): writes DIR/jump_metrics.json\n"
+    "(jump height above upright standing and above the squat, take-off velocity, lift-off\n"
+    "time, peak vertical and fore-aft ground forces, peak COM acceleration, muscle onsets\n"
+    "and the order of the back / hip / knee / ankle extensors, the paper's values, and a\n"
+    "CVODES re-simulation of the controls with its apex difference), DIR/grf.csv (N) and\n"
+    "DIR/jump_grf.svg, jump_angles.svg (deg), jump_excitations.svg. Definitions:\n"
+    "tasks/jump/jump_metrics.hpp.\n\n"
+    "  --no-resimulation  skip the re-simulation\n\n"
+    "Exit codes: 0 ok, 2 bad input (nothing written).\n";
+
+int jumpMetrics(const Args& a) {
+  tasks::JumpMetricsOptions o;
+  std::vector<std::string> dirs;
+  for (const auto& s : a) {
+    if (s == "-h" || s == "--help") {
+      std::cout << kMetricsUsage;
+      return kExitOk;
+    }
+    if (s == "--no-resimulation") {
+      o.resimulate = false;
+    } else if (!s.empty() && s[0] == '-') {
+      throw InputError("jump metrics: unknown option '" + s + "'" +
+                       didYouMean(s, {"--no-resimulation", "--help"}) +
+                       " (dynopt jump metrics --help)");
+    } else {
+      dirs.push_back(s);
+    }
+  }
+  if (dirs.empty()) throw InputError("jump metrics: no result folder given");
+  RegistrySet reg;
+  registerAll(reg);
+  std::vector<tasks::JumpMetricsFiles> files;
+  for (const auto& d : dirs) files.push_back(tasks::computeJumpMetrics(d, reg, o));
+  for (size_t i = 0; i < dirs.size(); ++i) {
+    tasks::writeJumpMetricsFiles(dirs[i], files[i]);
+    std::cout << dirs[i] << ": " << tasks::jumpSummaryLine(files[i].metrics) << "\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+int cmdJump(const Args& args) {
+  static const std::map<std::string, int (*)(const Args&)> kSubcommands = {
+      {"metrics", jumpMetrics},
+  };
+  static const char* usage =
+      "usage: dynopt jump SUBCOMMAND ...\n\n"
+      "  metrics DIR...   jump metrics of result folders (dynopt jump metrics --help)\n";
+  if (args.empty() || args[0] == "-h" || args[0] == "--help") {
+    std::cout << usage;
+    return args.empty() ? kExitInput : kExitOk;
+  }
+  const auto it = kSubcommands.find(args[0]);
+  if (it == kSubcommands.end()) {
+    std::vector<std::string> names;
+    for (const auto& [n, f] : kSubcommands) names.push_back(n);
+    throw InputError("jump: unknown subcommand '" + args[0] + "'" + didYouMean(args[0], names) +
+                     " (dynopt jump --help)");
+  }
+  return it->second(Args(args.begin() + 1, args.end()));
+}
+
+}  // namespace dynopt::app
