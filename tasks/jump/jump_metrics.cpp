@@ -440,9 +440,17 @@ JumpMetricsFiles computeJumpMetrics(const fs::path& dir, const RegistrySet& reg,
     p.mark_min = false;
     const auto& sk = plant.skeleton();
     const auto coords = sk.coordinateNames();
-    for (int q = 0; q < sk.numCoordinates(); ++q)
-      if (rotational(sk, q) && !leftTwin(coords[q], coords))
-        p.series.push_back(series(coords[q], t, column(tr.states, q), 180.0 / M_PI));
+    // the sagittal-plane angles when the model names them, else every rotation
+    const std::vector<std::string> sagittal = {"pelvis_tilt", "lumbar_extension",
+                                               "hip_flexion_r", "knee_angle_r", "ankle_angle_r"};
+    bool named = false;
+    for (const auto& c : sagittal) named = named || indexOf(coords, c) >= 0;
+    for (int q = 0; q < sk.numCoordinates(); ++q) {
+      const bool show = named ? indexOf(sagittal, coords[q]) >= 0
+                              : rotational(sk, q) && !leftTwin(coords[q], coords);
+      if (show) p.series.push_back(series(coords[q], t, column(tr.states, q), 180.0 / M_PI));
+    }
+    if (named) p.title = "Sagittal joint angles (right side)";
     f.angles_svg = renderSvgPlot(p);
   }
   {

@@ -55,6 +55,12 @@
 ///    (null when one of the three has none).
 ///  - `paper`: the paper's model values (0.369 m, 2.3 m/s, ~2000 N, 270 N, 19 m/s^2).
 ///
+/// **Plots.** jump_grf.svg: total and per-foot vertical force and the total fore-aft force (N);
+/// jump_angles.svg: pelvis_tilt, lumbar_extension and the right hip, knee and ankle angles
+/// (deg) when the model has them, else every rotational coordinate but the left twins of
+/// right ones; jump_excitations.svg: the extensor-group muscles' excitations (right side and
+/// unsided; every muscle when none is an extensor).
+///
 /// **Re-simulation** (`JumpMetricsOptions::resimulate`): the solution's controls (linear
 /// through the rows) are integrated by CVODES (tasks::simulate, the integrator of
 /// `dynopt simulate`) from the solution's state at t0 over [t0, tf]; `resimulation` reports
