@@ -462,10 +462,17 @@ JumpMetricsFiles computeJumpMetrics(const fs::path& dir, const RegistrySet& reg,
     std::vector<std::string> muscles;
     for (const auto& ms : run.setup.model.muscles) muscles.push_back(ms.name);
     const bool any = !members.empty();
-    for (const auto& m : muscles) {
+    const auto add = [&](const std::string& m, const std::string& label) {
       const int c = indexOf(cn, "e/" + m);
-      if (c >= 0 && (!any || !extensorGroup(m).empty()) && !leftTwin(m, muscles))
-        p.series.push_back(series(m, t, column(tr.controls, c)));
+      if (c >= 0 && !leftTwin(m, muscles))
+        p.series.push_back(series(label, t, column(tr.controls, c)));
+    };
+    if (any) {  // by group, proximal to distal
+      for (const auto& gs : groupSpecs())
+        if (members.count(gs.name))
+          for (const auto& m : members.at(gs.name)) add(m, m + " (" + gs.name + ")");
+    } else {
+      for (const auto& m : muscles) add(m, m);
     }
     if (!any) p.title = "Excitations";
     f.excitations_svg = renderSvgPlot(p);

@@ -221,7 +221,7 @@ TEST_F(JumpMetricsTest, StaticStanceWithRampedExcitations) {
   EXPECT_NE(slurp(d / "jump_angles.svg").find("knee_angle_r"), std::string::npos);
   EXPECT_EQ(slurp(d / "jump_angles.svg").find("knee_angle_l"), std::string::npos);  // twin
   EXPECT_EQ(slurp(d / "jump_angles.svg").find("pelvis_ty"), std::string::npos);  // metres
-  EXPECT_NE(slurp(d / "jump_excitations.svg").find("soleus_r"), std::string::npos);
+  EXPECT_NE(slurp(d / "jump_excitations.svg").find("soleus_r (ankle)"), std::string::npos);
   EXPECT_EQ(slurp(d / "jump_excitations.svg").find("tib_ant_r"), std::string::npos);
 
   // the ankle first: not proximal to distal
