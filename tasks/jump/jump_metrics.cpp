@@ -221,10 +221,10 @@ Liftoff findLiftoff(const std::vector<double>& t, const std::vector<double>& fy,
     return t[k - 1] + w * (t[k] - t[k - 1]);
   };
   for (size_t k = 0; k < n; ++k) {
-    if (!(fy[k] < kLiftoffForce) || (k > 0 && fy[k - 1] < kLiftoffForce)) continue;
+    if (!(fy[k] <= kLiftoffForce) || (k > 0 && fy[k - 1] <= kLiftoffForce)) continue;
     // a flight starts at row k: it counts when it lasts kMinFlight or runs to the end
     size_t e = k;
-    while (e + 1 < n && fy[e + 1] < kLiftoffForce) ++e;
+    while (e + 1 < n && fy[e + 1] <= kLiftoffForce) ++e;
     const double start = crossing(k);
     if (e + 1 == n || t[e] - start >= kMinFlight) {
       lo.lifted_off = true;

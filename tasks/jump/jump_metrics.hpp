@@ -17,8 +17,8 @@
 ///
 /// **Definitions** (SI units; F_y, F_x = total vertical and fore-aft ground force, N;
 /// y, v = COM height and vertical velocity, m and m/s; m = body mass, kg):
-///  - `liftoff_time_s` t_lo: the first time F_y falls below 5 N (the crossing interpolated
-///    between rows; t0 if F_y(t0) < 5 N) for a flight: F_y stays below 5 N for at least
+///  - `liftoff_time_s` t_lo: the first time F_y falls to 5 N (the crossing interpolated
+///    between rows; t0 if F_y(t0) <= 5 N) for a flight: F_y stays at or below 5 N for at least
 ///    `kMinFlight` = 20 ms or to the end of the run (an optimised jump ends at lift-off, so it
 ///    is then the first such time; the duration test skips the bounces and slipping feet of
 ///    forward simulations from poses out of balance); tf when there is no flight
@@ -83,7 +83,8 @@ struct TaskConfig;
 
 namespace dynopt::tasks {
 
-/// Total vertical ground force below which the feet have left the ground (N).
+/// Total vertical ground force at or below which the feet have left the ground (N); a task
+/// whose lift-off constraint is F_y(tf) <= 5 N thus ends in flight.
 constexpr double kLiftoffForce = 5.0;
 /// Shortest time below kLiftoffForce that counts as a flight (s), unless the run ends first.
 constexpr double kMinFlight = 0.02;

@@ -140,6 +140,18 @@ TEST(JumpMetricsParts, CrossingsAndGroups) {
   EXPECT_FALSE(never.lifted_off);
   EXPECT_DOUBLE_EQ(never.time, 3.0);
   EXPECT_DOUBLE_EQ(never.apex, 4.0);  // falling: no ballistic rise
+  // a bounce (10 ms below 5 N) is not lift-off; the flight from 0.0495 s is
+  const std::vector<double> tb = {0.0, 0.01, 0.02, 0.03, 0.04, 0.05, 0.06, 0.07};
+  const std::vector<double> fb = {700, 0, 700, 900, 100, 0, 0, 0}, yb(8, 1.0), vb(8, 1.5);
+  const Liftoff b = findLiftoff(tb, fb, yb, vb, kG);
+  EXPECT_TRUE(b.lifted_off);
+  EXPECT_NEAR(b.time, 0.04 + 0.01 * 95.0 / 100.0, 1e-15);
+  EXPECT_EQ(b.last_row, 4);
+  // a run that ends with F_y = 5 N exactly ends in flight (a lift-off constraint F_y(tf) <= 5)
+  const Liftoff e = findLiftoff(t, {200, 105, 50, 5}, {1, 2, 3, 4}, {0, 1, 3, 3}, kG);
+  EXPECT_TRUE(e.lifted_off);
+  EXPECT_DOUBLE_EQ(e.time, 3.0);
+  EXPECT_EQ(e.last_row, 2);
   for (const char* m : {"ercspn_r"}) EXPECT_EQ(extensorGroup(m), "back");
   for (const char* m : {"glut_max1_l", "hamstrings_r", "bifemlh_r", "semimem_l"})
     EXPECT_EQ(extensorGroup(m), "hip") << m;
