@@ -1,7 +1,7 @@
 /// \file cmd_jump.cpp
 /// `dynopt jump SUBCOMMAND ...`: a dispatch over the jump subcommands (a table, so that more
 /// can be added beside `metrics`). `dynopt jump metrics [--no-resimulation] DIR...` writes
-/// jump_metrics.json, grf.csv and jump_*.svg into each result folder
+/// jump_metrics.json, grf.csv and jump_*.svg into each run or simulate folder
 /// (tasks::writeJumpMetrics, tasks/jump/jump_metrics.hpp) and prints one line per folder.
 /// Every folder is read and evaluated before anything is written, so a bad folder (exit 2)
 /// leaves all of them untouched.
@@ -21,12 +21,13 @@ namespace {
 
 const char* const kMetricsUsage =
     "usage: dynopt jump metrics [--no-resimulation] DIR...\n\n"
-    "Post-processes jump result folders (dynopt run of a task whose cost names\n"
-    "com/apex_height; run automatically after such runs): writes DIR/jump_metrics.json\n"
-    "(jump height above upright standing and above the squat, take-off velocity, lift-off\n"
-    "time, peak vertical and fore-aft ground forces, peak COM acceleration, muscle onsets\n"
-    "and the order of the back / hip / knee / ankle extensors, the paper's values, and a\n"
-    "CVODES re-simulation of the controls with its apex difference), DIR/grf.csv (N) and\n"
+    "Measures jumps in result folders: runs of a task whose cost names com/apex_height\n"
+    "(done automatically after such runs) and dynopt simulate folders. Writes\n"
+    "DIR/jump_metrics.json (jump height above upright standing and above the squat,\n"
+    "take-off velocity, lift-off time, peak vertical and fore-aft ground forces, peak COM\n"
+    "acceleration, muscle onsets and the order of the back / hip / knee / ankle extensors,\n"
+    "the paper's values and, for runs, a CVODES re-simulation of the controls with its\n"
+    "apex difference), DIR/grf.csv (N; a simulate folder keeps its own) and\n"
     "DIR/jump_grf.svg, jump_angles.svg (deg), jump_excitations.svg. Definitions:\n"
     "tasks/jump/jump_metrics.hpp.\n\n"
     "  --no-resimulation  skip the re-simulation\n\n"

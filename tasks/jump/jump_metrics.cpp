@@ -4,11 +4,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <sstream>
 
 #include "engine/config/config_io.hpp"
+#include "engine/config/config_node.hpp"
 #include "engine/config/task_config.hpp"
 #include "engine/core/error.hpp"
 #include "engine/core/names.hpp"
@@ -151,6 +153,72 @@ SvgSeries series(const std::string& name, const std::vector<double>& t,
   return s;
 }
 
+/// What the metrics read: a run folder, or a `dynopt simulate` folder.
+struct JumpFolder {
+  MusculoskeletalSetup setup;
+  Trajectory trajectory;
+  ordered_json summary;
+  std::string transcription;  ///< of a run; "" for a simulation
+  bool simulation = false;
+};
+
+bool isSimulationFolder(const fs::path& dir) {
+  std::ifstream in(dir / "config.resolved.yaml");
+  std::string first;
+  std::getline(in, first);
+  return first.rfind("# dynopt simulate settings", 0) == 0;
+}
+
+JumpFolder readJumpFolder(const fs::path& dir, const RegistrySet& reg) {
+  JumpFolder f;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec) || !isSimulationFolder(dir)) {
+    MusculoskeletalRun run = readMusculoskeletalRun(dir, reg);
+    f.setup = std::move(run.setup);
+    f.trajectory = std::move(run.run.trajectory);
+    f.summary = std::move(run.run.summary);
+    f.transcription = run.run.task.config.transcription.type;
+    return f;
+  }
+  // a dynopt simulate folder: its settings name the model file (loaded with the default
+  // plant options, as dynopt simulate loads it); states.csv and controls.csv hold the motion
+  f.simulation = true;
+  const fs::path cfg = dir / "config.resolved.yaml";
+  std::ifstream in(cfg);
+  std::stringstream text;
+  text << in.rdbuf();
+  const ConfigNode root = parseYaml(text.str(), cfg.string());
+  const ConfigNode* model = root.isMap() ? root.find("model") : nullptr;
+  if (!model || !model->isScalar())
+    throw InputError(cfg.string() + ": no model file named (key model)");
+  f.setup = loadMusculoskeletalSetup(model->scalar(), {});
+  const auto sn = f.setup.plant->stateNames(), cn = f.setup.plant->controlNames();
+  std::vector<Table> tables;
+  for (const char* name : {"states.csv", "controls.csv"}) {
+    if (!fs::is_regular_file(dir / name, ec))
+      throw InputError(dir.string() + ": no " + name + " (not a dynopt simulate folder?)");
+    tables.push_back(readTable(dir / name));
+    const auto& want = tables.size() == 1 ? sn : cn;
+    for (const auto& c : want)
+      if (indexOf(tables.back().columns, c) < 0)
+        throw InputError((dir / name).string() + ": no column '" + c + "' of the model " +
+                         model->scalar());
+  }
+  f.trajectory = trajectoryFromTables(tables, sn, cn);
+  f.trajectory.parameters = Eigen::VectorXd::Zero(f.setup.plant->numParameters());
+  const fs::path sum = dir / "summary.json";
+  std::ifstream sj(sum);
+  if (sj) {
+    try {
+      f.summary = ordered_json::parse(sj);
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(sum.string() + ": not valid JSON (" + e.what() + ")");
+    }
+  }
+  if (!f.summary.is_object()) f.summary = ordered_json::object();
+  return f;
+}
+
 /// The re-simulation block (file comment).
 ordered_json resimulation(const MusculoskeletalSetup& setup, const Trajectory& tr,
                           const Liftoff& colloc, double g) {
@@ -266,9 +334,9 @@ bool isJumpTask(const TaskConfig& task) {
 
 JumpMetricsFiles computeJumpMetrics(const fs::path& dir, const RegistrySet& reg,
                                     const JumpMetricsOptions& options) {
-  const MusculoskeletalRun run = readMusculoskeletalRun(dir, reg);
-  const auto& plant = run.plant();
-  const Trajectory& tr = run.run.trajectory;
+  const JumpFolder run = readJumpFolder(dir, reg);
+  const auto& plant = *run.setup.plant;
+  const Trajectory& tr = run.trajectory;
   const int n = tr.size();
   if (n < 2) throw InputError(dir.string() + ": fewer than 2 trajectory rows");
   const Eigen::Vector3d& gravity = run.setup.model.gravity;
@@ -305,11 +373,12 @@ JumpMetricsFiles computeJumpMetrics(const fs::path& dir, const RegistrySet& reg,
     impulse += 0.5 * (lo.time - t[lo.last_row]) *
                (s.fy[lo.last_row] + at(t, s.fy, lo.time) - 2.0 * weight);
 
-  const auto& summary = run.run.summary;
+  const auto& summary = run.summary;
   ordered_json j;
   j["status"] = summary.value("status", std::string());
   j["converged"] = summary.value("converged", false);
-  j["transcription"] = run.run.task.config.transcription.type;
+  j["source"] = run.simulation ? "dynopt simulate" : "dynopt run";
+  j["transcription"] = run.transcription;
   j["rows"] = n;
   j["body_mass_kg"] = mass;
   j["body_weight_N"] = weight;
@@ -402,10 +471,12 @@ JumpMetricsFiles computeJumpMetrics(const fs::path& dir, const RegistrySet& reg,
                 {"peak_fore_aft_grf_N", 270.0},
                 {"peak_com_acceleration_m_s2", 19.0},
                 {"order", "back, hip and knee extensors before the ankle plantarflexors"}};
-  if (options.resimulate) j["resimulation"] = resimulation(run.setup, tr, lo, g);
+  if (options.resimulate && !run.simulation)
+    j["resimulation"] = resimulation(run.setup, tr, lo, g);
 
   JumpMetricsFiles f;
   f.metrics = j;
+  f.simulation = run.simulation;
   // grf.csv
   {
     std::ostringstream csv;
@@ -481,7 +552,7 @@ JumpMetricsFiles computeJumpMetrics(const fs::path& dir, const RegistrySet& reg,
 }
 
 void writeJumpMetricsFiles(const fs::path& dir, const JumpMetricsFiles& f) {
-  writeFileAtomically(dir / "grf.csv", f.grf_csv);
+  if (!f.simulation) writeFileAtomically(dir / "grf.csv", f.grf_csv);
   writeFileAtomically(dir / "jump_grf.svg", f.grf_svg);
   writeFileAtomically(dir / "jump_angles.svg", f.angles_svg);
   writeFileAtomically(dir / "jump_excitations.svg", f.excitations_svg);

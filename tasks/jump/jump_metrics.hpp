@@ -15,6 +15,11 @@
 /// Hermite-Simpson midpoints included). Gravity must point along -y (g = |gravity|, m/s^2).
 /// Quantities between rows are linear interpolations of the row values.
 ///
+/// A `dynopt simulate` folder (tasks/musculoskeletal/simulate.hpp) is read too, so that a
+/// forward simulation of an excitation pattern (e.g. a jump guess) can be measured: the model
+/// file named in its settings is loaded with the default plant options, as the simulation
+/// loaded it; its own grf.csv (the same columns) is kept, and it gets no re-simulation.
+///
 /// **Definitions** (SI units; F_y, F_x = total vertical and fore-aft ground force, N;
 /// y, v = COM height and vertical velocity, m and m/s; m = body mass, kg):
 ///  - `liftoff_time_s` t_lo: the first time F_y falls to 5 N (the crossing interpolated
@@ -125,6 +130,7 @@ struct JumpMetricsFiles {
   nlohmann::ordered_json metrics;  ///< jump_metrics.json
   std::string grf_csv;             ///< grf.csv: time, grf/<group>/x|y|z (N)
   std::string grf_svg, angles_svg, excitations_svg;
+  bool simulation = false;  ///< a dynopt simulate folder (its own grf.csv is kept)
 };
 
 /// Computes the metrics of a result folder. \throws InputError when files are missing, the

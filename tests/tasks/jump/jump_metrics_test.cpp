@@ -416,3 +416,39 @@ TEST_F(JumpMetricsTest, CommandLineGoodAndBadFolders) {
   EXPECT_EQ(runDynopt(tmp.path, "jump metrics --bogus good").code, 2);
   EXPECT_EQ(runDynopt(tmp.path, "jump metrics --help").code, 0);
 }
+
+TEST_F(JumpMetricsTest, SimulateFoldersAreMeasuredToo) {
+  // a dynopt simulate folder, and a run folder holding the same motion
+  using dynopt::testing::runDynopt;
+  const auto s = runDynopt(tmp.path, "simulate '" + planarModel() +
+                                         "' --constant 0.2 --duration 0.05 --on-ground -o sim");
+  ASSERT_EQ(s.code, 0) << s.err;
+  const fs::path sim = tmp.path / "sim", run = tmp.path / "run";
+  fs::create_directories(run);
+  fs::copy_file(cfg, run / "config.resolved.yaml");
+  fs::copy_file(sim / "states.csv", run / "states.csv");
+  fs::copy_file(sim / "controls.csv", run / "controls.csv");
+  std::ofstream(run / "summary.json") << "{}\n";
+  const std::string grf_before = slurp(sim / "grf.csv");
+  const auto r = runDynopt(tmp.path, "jump metrics sim");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(slurp(sim / "grf.csv"), grf_before);  // the simulation's own file is kept
+  const ordered_json a = ordered_json::parse(slurp(sim / "jump_metrics.json"));
+  const ordered_json b = computeJumpMetrics(run, reg, {.resimulate = false}).metrics;
+  EXPECT_EQ(a["source"], "dynopt simulate");
+  EXPECT_EQ(b["source"], "dynopt run");
+  EXPECT_FALSE(a.contains("resimulation"));
+  for (const char* k : {"jump_height_m", "standing_com_height_m", "peak_vertical_grf_N",
+                        "peak_fore_aft_grf_N", "liftoff_time_s", "takeoff_velocity_m_s"})
+    EXPECT_DOUBLE_EQ(a[k].get<double>(), b[k].get<double>()) << k;
+  EXPECT_EQ(a["onset_time_s"], b["onset_time_s"]);
+  // a simulate folder whose states do not match its model
+  std::string st = slurp(sim / "states.csv");
+  st.replace(st.find("q/knee_angle_r"), 14, "q/knee_angle_x");
+  std::ofstream(sim / "states.csv") << st;
+  fs::remove(sim / "jump_metrics.json");
+  const auto bad = runDynopt(tmp.path, "jump metrics sim");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("states.csv: no column 'q/knee_angle_r'"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(sim / "jump_metrics.json"));
+}
