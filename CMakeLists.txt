@@ -114,8 +114,7 @@ list(REMOVE_ITEM _app_src ${PROJECT_SOURCE_DIR}/app/main.cpp)
 add_library(dynopt_app STATIC ${_app_src})
 target_include_directories(dynopt_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dynopt_app PUBLIC dynopt_engine_components dynopt_engine_study
-  dynopt_engine_sweep dynopt_tasks_examples dynopt_tasks_report dynopt_tasks_jump
-  dynopt_speech_jaw)
+  dynopt_engine_sweep dynopt_tasks_examples dynopt_tasks_report dynopt_tasks_jump dynopt_speech_jaw)
 add_executable(dynopt ${PROJECT_SOURCE_DIR}/app/main.cpp)
 target_link_libraries(dynopt PRIVATE dynopt_app)
 

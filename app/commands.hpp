@@ -25,8 +25,8 @@ int cmdSimulate(const Args& args);   ///< `dynopt simulate MODEL.yaml ...` (cmd_
 int cmdImportOsim(const Args& args); ///< `dynopt import-osim IN.osim ...` (cmd_import_osim.cpp)
 int cmdSpeech(const Args& args);     ///< `dynopt speech metrics|cache-paths ...` (cmd_speech.cpp)
 int cmdReport(const Args& args);     ///< `dynopt report DIR [-o FILE]` (cmd_report.cpp)
-int cmdModel(const Args& args);      ///< `dynopt model fit-paths MODEL.yaml...` (cmd_model.cpp)
 int cmdJump(const Args& args);       ///< `dynopt jump metrics DIR...` (cmd_jump.cpp)
+int cmdModel(const Args& args);      ///< `dynopt model fit-paths MODEL.yaml...` (cmd_model.cpp)
 
 /// Ctrl-C: the first stops the solver (or the simulation) after the current iteration (step),
 /// the second aborts at once (interrupt.cpp).

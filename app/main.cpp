@@ -78,8 +78,8 @@ int main(int argc, char** argv) {
     if (cmd == "sweep") return cmdSweep(argc - 2, argv + 2, argv[0]);
     throw dynopt::InputError("unknown command '" + cmd + "'" +
                              dynopt::didYouMean(cmd, {"run", "check", "describe", "sweep",
-                                                      "simulate", "import-osim", "speech", "jump",
-                                                      "report", "model"}) +
+                                                      "simulate", "import-osim", "speech",
+                                                      "jump", "report", "model"}) +
                              " (dynopt --help lists the commands)");
   } catch (const dynopt::ConfigError& e) {
     std::cerr << e.what() << "\n";

@@ -18,6 +18,7 @@
 #include "engine/io/atomic_file.hpp"
 #include "engine/io/svg_plot.hpp"
 #include "engine/io/table_io.hpp"
+#include "tasks/musculoskeletal/register_musculoskeletal.hpp"
 #include "tasks/musculoskeletal/simulate.hpp"
 #include "tasks/musculoskeletal/static_equilibrium.hpp"
 #include "tasks/results/run_folder.hpp"
@@ -156,6 +157,7 @@ SvgSeries series(const std::string& name, const std::vector<double>& t,
 /// What the metrics read: a run folder, or a `dynopt simulate` folder.
 struct JumpFolder {
   MusculoskeletalSetup setup;
+  bodies::MusculoskeletalPlantOptions options;  ///< the plant's (run) or the defaults
   Trajectory trajectory;
   ordered_json summary;
   std::string transcription;  ///< of a run; "" for a simulation
@@ -178,6 +180,7 @@ JumpFolder readJumpFolder(const fs::path& dir, const RegistrySet& reg) {
     f.trajectory = std::move(run.run.trajectory);
     f.summary = std::move(run.run.summary);
     f.transcription = run.run.task.config.transcription.type;
+    f.options = run.run.task.config.plant.as<MusculoskeletalPlantConfig>().options();
     return f;
   }
   // a dynopt simulate folder: its settings name the model file (loaded with the default
@@ -220,26 +223,50 @@ JumpFolder readJumpFolder(const fs::path& dir, const RegistrySet& reg) {
 }
 
 /// The re-simulation block (file comment).
-ordered_json resimulation(const MusculoskeletalSetup& setup, const Trajectory& tr,
-                          const Liftoff& colloc, double g) {
+ordered_json resimulation(const JumpFolder& run, const Liftoff& colloc, double g) {
+  const Trajectory& tr = run.trajectory;
+  // the explicit forward dynamics of the same model: an implicit-multibody plant's
+  // acceleration controls (qdd/*) are not used, the physics is integrated instead
+  std::optional<MusculoskeletalSetup> explicit_setup;
+  if (run.options.implicit_multibody) {
+    bodies::MusculoskeletalPlantOptions o = run.options;
+    o.implicit_multibody = false;
+    explicit_setup = makeMusculoskeletalSetup(run.setup.model, o);
+  }
+  const MusculoskeletalSetup& setup = explicit_setup ? *explicit_setup : run.setup;
   const auto& plant = *setup.plant;
   const int n = tr.size(), nq = plant.numCoordinates();
   const double t0 = tr.time.front(), T = tr.time.back() - t0;
+  // states and controls by name (the same names as the run's plant, less qdd/*)
+  const auto rsn = run.setup.plant->stateNames(), rcn = run.setup.plant->controlNames();
+  const auto sn = plant.stateNames(), cn = plant.controlNames();
+  Eigen::VectorXd x0(plant.numStates());
+  for (int i = 0; i < plant.numStates(); ++i) {
+    const int r = indexOf(rsn, sn[i]);
+    if (r < 0) throw InternalError("resimulation: no state " + sn[i] + " in the run");
+    x0[i] = tr.states(0, r);
+  }
   PiecewiseLinearControl u;
   u.values.resize(n, plant.numControls());
-  for (int k = 0; k < n; ++k) {
-    u.tau.push_back((tr.time[k] - t0) / T);
-    u.values.row(k) = tr.controls.row(k);
+  for (int c = 0; c < plant.numControls(); ++c) {
+    const int r = indexOf(rcn, cn[c]);
+    if (r < 0) throw InternalError("resimulation: no control " + cn[c] + " in the run");
+    u.values.col(c) = tr.controls.col(r);
   }
+  for (int k = 0; k < n; ++k) u.tau.push_back((tr.time[k] - t0) / T);
   u.tau.front() = 0.0;
   u.tau.back() = 1.0;
   SimulationSettings ss;
   ss.duration = T;
   ss.output_step = T / 400.0;
-  const SimulationResult r = simulate(setup, tr.states.row(0).transpose(), u, ss);
+  const SimulationResult r = simulate(setup, x0, u, ss);
   ordered_json j;
   j["method"] = "CVODES BDF (tasks::simulate, rtol 1e-6, atol 1e-8) of the solution's controls "
                 "(linear through its rows) from its state at t0 over [t0, tf]";
+  if (explicit_setup)
+    j["method"] = j["method"].get<std::string>() +
+                  "; the explicit forward dynamics of the implicit-multibody plant (its qdd/* "
+                  "controls unused)";
   j["completed"] = r.completed;
   if (!r.completed) j["failure"] = r.failure;
   j["seconds"] = r.seconds;
@@ -416,7 +443,7 @@ JumpMetricsFiles computeJumpMetrics(const fs::path& dir, const RegistrySet& reg,
     double mr = 0.0;
     const auto cn = plant.controlNames();
     for (int c = 0; c < plant.numControls(); ++c)
-      if (cn[c].rfind("e/", 0) != 0)
+      if (cn[c].rfind("tau/", 0) == 0)
         for (int k = 0; k < n; ++k) mr = std::max(mr, std::abs(tr.controls(k, c)));
     j["max_reserve_control"] = mr;
   }
@@ -472,7 +499,7 @@ JumpMetricsFiles computeJumpMetrics(const fs::path& dir, const RegistrySet& reg,
                 {"peak_com_acceleration_m_s2", 19.0},
                 {"order", "back, hip and knee extensors before the ankle plantarflexors"}};
   if (options.resimulate && !run.simulation)
-    j["resimulation"] = resimulation(run.setup, tr, lo, g);
+    j["resimulation"] = resimulation(run, lo, g);
 
   JumpMetricsFiles f;
   f.metrics = j;

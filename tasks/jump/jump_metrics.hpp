@@ -43,9 +43,9 @@
 ///    `peak_vertical_grf_bw` = peak / (m g).
 ///  - `peak_com_acceleration_m_s2` = max over the same rows of F_y / m - g (Newton's law for the
 ///    COM: exact when the contacts are the only external force besides gravity; reserve
-///    actuators on the root would add to it, see `max_reserve_control`); the central-difference
-///    derivative of v on the grid is reported beside it (`peak_com_acceleration_fd_m_s2`), and
-///    so are both sides of the impulse-momentum balance over [t0, t_lo]:
+///    actuators on the root would add to it, see `max_reserve_control`, the largest |tau/*|
+///    (-)); the central-difference derivative of v on the grid is reported beside it
+///    (`peak_com_acceleration_fd_m_s2`), and so are both sides of the impulse-momentum balance over [t0, t_lo]:
 ///    `net_vertical_impulse_N_s` (trapezoid of F_y - m g on the rows) and
 ///    `momentum_change_N_s` = m (v_lo - v(t0)).
 ///  - `onset_time_s`: per muscle, the first time its excitation e/<muscle> exceeds
@@ -68,7 +68,9 @@
 ///
 /// **Re-simulation** (`JumpMetricsOptions::resimulate`): the solution's controls (linear
 /// through the rows) are integrated by CVODES (tasks::simulate, the integrator of
-/// `dynopt simulate`) from the solution's state at t0 over [t0, tf]; `resimulation` reports
+/// `dynopt simulate`) from the solution's state at t0 over [t0, tf] — for a plant with
+/// `implicit_multibody` (accelerations qdd/* as controls) through the explicit forward
+/// dynamics of the same model, the qdd/* controls unused; `resimulation` reports
 /// the same lift-off and apex of the simulated motion and `apex_difference_m` = simulated apex
 /// - collocation apex (the issue asks for |difference| <= 1 cm), plus the largest coordinate
 /// difference at the solution's rows.

@@ -327,6 +327,52 @@ TEST_F(JumpMetricsTest, PushOffByCvodesIsReproducedByTheResimulation) {
               1e-3);
 }
 
+TEST_F(JumpMetricsTest, ResimulationOfAnImplicitPlantIntegratesThePhysics) {
+  // the same push-off stored as the run of an implicit-multibody plant whose acceleration
+  // controls qdd/* are all zero: integrating them would keep the body at rest, the explicit
+  // forward dynamics reproduces the push
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(nq);
+  const auto& sk = setup.skeleton;
+  for (const char* s : {"_r", "_l"}) {
+    q[sk.coordinateIndex(std::string("hip_flexion") + s)] = 0.9;
+    q[sk.coordinateIndex(std::string("knee_angle") + s)] = -1.2;
+    q[sk.coordinateIndex(std::string("ankle_angle") + s)] = 0.35;
+  }
+  q = lowerToCarryWeight(setup, q);
+  const Eigen::VectorXd x0 = restingState(setup, q, Eigen::VectorXd::Constant(18, 0.01));
+  PiecewiseLinearControl u = constantExcitation(18, 0.01);
+  for (const auto& m : setup.model.muscles)
+    if (extensorGroup(m.name) == "knee") u.values.col(control(m.name)).setConstant(1.0);
+  SimulationSettings ss;
+  ss.duration = 0.1;
+  ss.output_step = 0.002;
+  const SimulationResult sim = simulate(setup, x0, u, ss);
+  ASSERT_TRUE(sim.completed) << sim.failure;
+  const fs::path d = tmp.path / "implicit";
+  fs::create_directories(d);
+  std::string task = slurp(cfg);
+  task.replace(task.find("\nproblem:"), 9, "\n  implicit_multibody: true\nproblem:");
+  std::ofstream(d / "config.resolved.yaml") << task;
+  std::ofstream(d / "summary.json") << "{}\n";
+  Trajectory tr = sim.trajectory;
+  Table c = controlTable(tr);
+  for (const auto& name : sk.coordinateNames()) c.columns.push_back("qdd/" + name);
+  c.data.conservativeResize(Eigen::NoChange, c.data.cols() + nq);
+  c.data.rightCols(nq).setZero();
+  std::ofstream s(d / "states.csv"), cs(d / "controls.csv");
+  writeCsv(s, stateTable(tr));
+  writeCsv(cs, c);
+  s.close();
+  cs.close();
+  const ordered_json j = computeJumpMetrics(d, reg).metrics;
+  const auto& r = j["resimulation"];
+  ASSERT_TRUE(r["completed"].get<bool>());
+  EXPECT_NE(r["method"].get<std::string>().find("explicit forward dynamics"), std::string::npos);
+  EXPECT_GT(j["apex_com_height_m"].get<double>() - j["com_height_t0_m"].get<double>(), 0.01);
+  EXPECT_NEAR(r["apex_difference_m"].get<double>(), 0.0, 1e-4);
+  EXPECT_LT(r["max_coordinate_difference"].get<double>(), 1e-3);
+}
+
 TEST_F(JumpMetricsTest, PostStepAppliesToJumpTasksOnly) {
   const auto applies = [&](const std::string& text) {
     return isJumpTask(loadTask(tmp.write("a.yaml", text), {}, reg).config);
