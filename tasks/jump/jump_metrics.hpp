@@ -45,8 +45,8 @@
 ///    COM: exact when the contacts are the only external force besides gravity; reserve
 ///    actuators on the root would add to it, see `max_reserve_control`, the largest |tau/*|
 ///    (-)); the central-difference derivative of v on the grid is reported beside it
-///    (`peak_com_acceleration_fd_m_s2`), and so are both sides of the impulse-momentum balance over [t0, t_lo]:
-///    `net_vertical_impulse_N_s` (trapezoid of F_y - m g on the rows) and
+///    (`peak_com_acceleration_fd_m_s2`), and so are both sides of the impulse-momentum balance
+///    over [t0, t_lo]: `net_vertical_impulse_N_s` (trapezoid of F_y - m g on the rows) and
 ///    `momentum_change_N_s` = m (v_lo - v(t0)).
 ///  - `onset_time_s`: per muscle, the first time its excitation e/<muscle> exceeds
 ///    `onset_threshold` = 0.5 (half of full excitation; the crossing interpolated; t0 when it
