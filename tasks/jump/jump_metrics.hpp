@@ -50,8 +50,8 @@
 ///    `momentum_change_N_s` = m (v_lo - v(t0)).
 ///  - `onset_time_s`: per muscle, the first time its excitation e/<muscle> exceeds
 ///    `onset_threshold` = 0.5 (half of full excitation; the crossing interpolated; t0 when it
-///    starts above; null when never). Optimal jumps drive the extensors near bang-bang
-///    (Pandy & Zajac 1991), so the half-way crossing is the burst onset.
+///    starts above; null when never). The excitations of maximal jumps are close to on/off,
+///    so the half-way crossing marks the onset of a burst.
 ///  - `extensor_groups`: back (ercspn*), hip (glut_max*, hamstrings*, bifemlh*, semimem*,
 ///    semiten*), knee (vas*, rect_fem*), ankle (soleus*, med_gas*, lat_gas*, gastroc*): the
 ///    model's muscles matching the globs, each group's earliest onset;
@@ -70,9 +70,9 @@
 /// through the rows) are integrated by CVODES (tasks::simulate, the integrator of
 /// `dynopt simulate`) from the solution's state at t0 over [t0, tf] — for a plant with
 /// `implicit_multibody` (accelerations qdd/* as controls) through the explicit forward
-/// dynamics of the same model, the qdd/* controls unused; `resimulation` reports
-/// the same lift-off and apex of the simulated motion and `apex_difference_m` = simulated apex
-/// - collocation apex (the issue asks for |difference| <= 1 cm), plus the largest coordinate
+/// dynamics of the same model, the qdd/* controls unused; `resimulation` reports the same
+/// lift-off and apex of the simulated motion, `apex_difference_m` (the simulated apex minus the
+/// solution's; the issue asks for at most 1 cm, `within_1cm`) and the largest coordinate
 /// difference at the solution's rows.
 #include <filesystem>
 #include <optional>
