@@ -1,18 +1,69 @@
 /// \file cmd_jump.cpp
-/// `dynopt jump guess TASK.yaml -o GUESS.sto` (tasks::makeJumpGuess, tasks/jump/jump_guess.hpp).
-#include <cstdio>
+/// `dynopt jump SUBCOMMAND ...`: a dispatch over the jump subcommands (a table). `dynopt jump
+/// guess TASK.yaml -o GUESS.sto` writes a forward-simulated first guess (tasks::makeJumpGuess,
+/// tasks/jump/jump_guess.hpp). `dynopt jump metrics [--no-resimulation] DIR...` writes
+/// jump_metrics.json, grf.csv and jump_*.svg into each run or simulate folder
+/// (tasks::writeJumpMetrics, tasks/jump/jump_metrics.hpp) and prints one line per folder.
+/// Every folder is read and evaluated before anything is written, so a bad folder (exit 2)
+/// leaves all of them untouched.
 #include <iostream>
+#include <map>
 
 #include "app/commands.hpp"
 #include "app/register_all.hpp"
 #include "engine/config/registry.hpp"
 #include "engine/core/error.hpp"
+#include "engine/core/names.hpp"
 #include "tasks/jump/jump_guess.hpp"
-#include "tasks/jump/jump_resimulation.hpp"
+#include "tasks/jump/jump_metrics.hpp"
 
 namespace dynopt::app {
 
 namespace {
+
+const char* const kMetricsUsage =
+    "usage: dynopt jump metrics [--no-resimulation] DIR...\n\n"
+    "Measures jumps in result folders: runs of a task whose cost names com/apex_height\n"
+    "(done automatically after such runs) and dynopt simulate folders. Writes\n"
+    "DIR/jump_metrics.json (jump height above upright standing and above the squat,\n"
+    "take-off velocity, lift-off time, peak vertical and fore-aft ground forces, peak COM\n"
+    "acceleration, muscle onsets and the order of the back / hip / knee / ankle extensors,\n"
+    "the paper's values and, for runs, a CVODES re-simulation of the controls with its\n"
+    "apex difference), DIR/grf.csv (N; a simulate folder keeps its own) and\n"
+    "DIR/jump_grf.svg, jump_angles.svg (deg), jump_excitations.svg. Definitions:\n"
+    "tasks/jump/jump_metrics.hpp.\n\n"
+    "  --no-resimulation  skip the re-simulation\n\n"
+    "Exit codes: 0 ok, 2 bad input (nothing written).\n";
+
+int jumpMetrics(const Args& a) {
+  tasks::JumpMetricsOptions o;
+  std::vector<std::string> dirs;
+  for (const auto& s : a) {
+    if (s == "-h" || s == "--help") {
+      std::cout << kMetricsUsage;
+      return kExitOk;
+    }
+    if (s == "--no-resimulation") {
+      o.resimulate = false;
+    } else if (!s.empty() && s[0] == '-') {
+      throw InputError("jump metrics: unknown option '" + s + "'" +
+                       didYouMean(s, {"--no-resimulation", "--help"}) +
+                       " (dynopt jump metrics --help)");
+    } else {
+      dirs.push_back(s);
+    }
+  }
+  if (dirs.empty()) throw InputError("jump metrics: no result folder given");
+  RegistrySet reg;
+  registerAll(reg);
+  std::vector<tasks::JumpMetricsFiles> files;
+  for (const auto& d : dirs) files.push_back(tasks::computeJumpMetrics(d, reg, o));
+  for (size_t i = 0; i < dirs.size(); ++i) {
+    tasks::writeJumpMetricsFiles(dirs[i], files[i]);
+    std::cout << dirs[i] << ": " << tasks::jumpSummaryLine(files[i].metrics) << "\n";
+  }
+  return kExitOk;
+}
 
 constexpr const char* kGuessUsage =
     "usage: dynopt jump guess TASK.yaml -o GUESS.sto [--set KEY=VALUE]... [--ramp T]\n"
@@ -103,40 +154,29 @@ int guessCommand(const Args& a) {
   return kExitOk;
 }
 
-int resimulateCommand(const Args& a) {
-  if (a.size() != 1 || a[0] == "-h" || a[0] == "--help") {
-    std::cout << "usage: dynopt jump resimulate DIR\n\n"
-                 "Forward-simulates (CVODES) the controls of a solved jump (a dynopt run folder)\n"
-                 "from its initial state to its final time and compares the apex height\n"
-                 "com/apex_height(tf) with the solution's (m). Exit codes: 0 done, 2 bad input,\n"
-                 "3 the integration failed.\n";
-    return a.size() == 1 ? kExitOk : kExitInput;
-  }
-  RegistrySet reg;
-  registerAll(reg);
-  const tasks::JumpResimulation r = tasks::resimulateJump(a[0], reg);
-  std::printf("%s: tf %.4f s, apex %.4f m (solution) vs %.4f m (re-simulation): difference "
-              "%+.4f m; largest coordinate difference %.4g (%s)%s%s\n",
-              a[0].c_str(), r.final_time, r.apex_solution, r.apex_resimulated, r.apex_difference,
-              r.max_coordinate_difference, r.worst_coordinate.c_str(),
-              r.completed ? "" : "; FAILED: ", r.failure.c_str());
-  return r.completed ? kExitOk : 3;
-}
-
 }  // namespace
 
 int cmdJump(const Args& args) {
+  static const std::map<std::string, int (*)(const Args&)> kSubcommands = {
+      {"guess", guessCommand},
+      {"metrics", jumpMetrics},
+  };
   static const char* usage =
-      "usage: dynopt jump guess TASK.yaml -o GUESS.sto   (dynopt jump guess --help)\n"
-      "       dynopt jump resimulate DIR                  (dynopt jump resimulate --help)\n";
+      "usage: dynopt jump SUBCOMMAND ...\n\n"
+      "  guess TASK.yaml  first guess by forward simulation (dynopt jump guess --help)\n"
+      "  metrics DIR...   jump metrics of result folders (dynopt jump metrics --help)\n";
   if (args.empty() || args[0] == "-h" || args[0] == "--help") {
     std::cout << usage;
     return args.empty() ? kExitInput : kExitOk;
   }
-  const Args rest(args.begin() + 1, args.end());
-  if (args[0] == "guess") return guessCommand(rest);
-  if (args[0] == "resimulate") return resimulateCommand(rest);
-  throw InputError("jump: unknown subcommand '" + args[0] + "' (dynopt jump --help)");
+  const auto it = kSubcommands.find(args[0]);
+  if (it == kSubcommands.end()) {
+    std::vector<std::string> names;
+    for (const auto& [n, f] : kSubcommands) names.push_back(n);
+    throw InputError("jump: unknown subcommand '" + args[0] + "'" + didYouMean(args[0], names) +
+                     " (dynopt jump --help)");
+  }
+  return it->second(Args(args.begin() + 1, args.end()));
 }
 
 }  // namespace dynopt::app

@@ -38,6 +38,7 @@ const char* const kUsage =
     "  model equilibrium M static start state of a pose (minimal activations), a task fragment\n"
     "  speech metrics DIR  post-process jaw-cycle results (speech_metrics.json, speech/README.md)\n"
     "  jump guess TASK     first guess of a jump task by forward simulation (.sto)\n"
+    "  jump metrics DIR    jump height, take-off, ground forces, onsets (jump_metrics.json)\n"
     "  report DIR          write DIR/report.html: summary, plots, animation (run or sweep folder)\n"
     "\n"
     "options:\n"

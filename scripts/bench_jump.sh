@@ -32,7 +32,9 @@ for t in "${tasks[@]}"; do
                    (t.nlp_evaluation_s || 0).toFixed(1), (t.ipopt_internal_s || 0).toFixed(1),
                    (-(s.cost_terms || {}).apex_height).toFixed(4)].join(" "));' "$d/summary.json")
     set -- $line
-    resim=$(build/dynopt jump resimulate "$d" 2>&1 | sed -n 's/.*difference \([-+0-9.]*\) m.*/\1/p')
+    resim=$(node -e 'const m = require(process.argv[1]);
+      console.log(m.resimulation ? m.resimulation.apex_difference_m.toFixed(4) : "?");' \
+      "$d/jump_metrics.json" 2>/dev/null || echo "?")
     printf '%s run %d: %s, %s iterations, %s s wall (NLP evaluations %s s, Ipopt %s s), apex %s m, re-simulation apex difference %s m\n' \
       "$t" "$r" "$1" "$2" "$3" "$4" "$5" "$6" "${resim:-?}"
     walls+=("$3")
