@@ -62,12 +62,13 @@ problem:
     # definition of the task in jump experiments); without it the optimiser pumps energy into
     # the contact and joint springs with repeated dips over the whole time window
     - {name: no_countermovement, type: bounds, variable: com_velocity/y, lower: 0.0}
-    # no flight before tf: the front contact sphere of each foot (on the toes) keeps at least
-    # 0.2 mm of penetration (>= 13 N) at every mesh point but the last; a geometric bound keeps
-    # its gradient where a bound on the ground force would have none once a foot is up
-    - {name: toe_contact_r, type: bounds, variable: contact_clearance/r_toe, upper: -0.0002,
+    # no flight before tf: the front contact sphere of each foot (on the toes) stays in the
+    # ground (clearance <= 0) at every mesh point but the last; a geometric bound keeps its
+    # gradient where a bound on the ground force would have none once a foot is up (the 3-D
+    # squat has only 0.11 mm of toe penetration at t0)
+    - {name: toe_contact_r, type: bounds, variable: contact_clearance/r_toe, upper: 0.0,
        at_final: false}
-    - {name: toe_contact_l, type: bounds, variable: contact_clearance/l_toe, upper: -0.0002,
+    - {name: toe_contact_l, type: bounds, variable: contact_clearance/l_toe, upper: 0.0,
        at_final: false}
     # no contact sphere deeper than 3 mm in the ground (~780 N per sphere): the collocation
     # mesh cannot follow the contact springs' ringing beyond that, and without the bound the
