@@ -8,7 +8,7 @@
 #include "engine/core/error.hpp"
 #include "engine/core/names.hpp"
 #include "engine/io/atomic_file.hpp"
-#include "tasks/jump/explicit_rollout.hpp"
+#include "tasks/musculoskeletal/simulate.hpp"
 #include "tasks/musculoskeletal/register_musculoskeletal.hpp"
 
 namespace dynopt::tasks {
@@ -64,7 +64,17 @@ JumpGuess makeJumpGuess(const LoadedTask& task, const RegistrySet& reg,
   const SourceMap& marks = task.marks;
   if (!(opt.ramp_s > 0.0 && opt.max_duration > opt.ramp_s && opt.output_step > 0.0))
     throw InputError("jump guess: need 0 < ramp < max duration and a positive output step");
-  const MusculoskeletalSetup setup = explicitTaskSetup(task, task.file.parent_path());
+  // the task's plant with forward dynamics (an implicit task's qdd/ controls are an NLP device)
+  if (c.plant.type != "musculoskeletal")
+    marks.fail("plant.type", "jump guess: expected a musculoskeletal plant, not '" +
+                                 c.plant.type + "'");
+  MusculoskeletalPlantConfig pc = c.plant.as<MusculoskeletalPlantConfig>();
+  pc.implicit_multibody = false;
+  PlantContext ctx;
+  ctx.marks = &marks;
+  ctx.path = "plant";
+  ctx.base_dir = task.file.parent_path();
+  const MusculoskeletalSetup setup = buildMusculoskeletalSetup(pc, ctx);
   const auto& plant = *setup.plant;
   const int nq = plant.numCoordinates(), nm = plant.numMuscles();
   const int nx = plant.numStates(), nu = plant.numControls();
@@ -73,7 +83,7 @@ JumpGuess makeJumpGuess(const LoadedTask& task, const RegistrySet& reg,
   for (auto& q : coords) q = q.substr(2);  // "q/<coordinate>"
 
   // start state: the task's fixed initial values over the default resting state
-  const double e_min = c.plant.as<MusculoskeletalPlantConfig>().min_excitation;
+  const double e_min = pc.min_excitation;
   Eigen::VectorXd x =
       restingState(setup, Eigen::VectorXd::Zero(nq), Eigen::VectorXd::Constant(nm, e_min));
   for (int i = 0; i < nx; ++i) {
@@ -115,42 +125,60 @@ JumpGuess makeJumpGuess(const LoadedTask& task, const RegistrySet& reg,
   for (const auto& o : plant.outputNames())
     if (o.rfind("contact_clearance/", 0) == 0) watch.push_back(o);
   if (watch.empty()) marks.fail("plant.model", "jump guess: the model has no ground contacts");
+  SimulationSettings ss;
+  ss.duration = T;
+  ss.output_step = opt.output_step;
+  const SimulationResult sim = simulate(setup, x, u, ss);
+  if (!sim.completed && sim.trajectory.size() < 2)
+    throw InputError("jump guess: the rollout failed: " + sim.failure);
+  // rows up to the first one (after t0) with every contact sphere above the ground
+  const Trajectory& tr = sim.trajectory;
   const auto clear_fn = plant.outputs(watch);
+  const auto dyn = plant.dynamics();
   auto clear_ws = clear_fn->createWorkspace();
-  std::vector<double> clear(watch.size());
-  const Rollout r = rollout(plant, x, u, T, opt.output_step,
-                            [&](double, const std::vector<double>& w) {
-                              clear_fn->eval(clear_ws.get(), w.data(), clear.data());
-                              return *std::min_element(clear.begin(), clear.end()) > 0.0;
-                            });
-  if (r.failed) throw InputError("jump guess: the rollout failed: " + r.failure);
+  auto dyn_ws = dyn->createWorkspace();
+  std::vector<double> clear(watch.size()), w(1 + nx + nu);
+  std::vector<Eigen::VectorXd> xdot;
+  int rows = 0;
+  for (int k = 0; k < tr.size(); ++k) {
+    w[0] = tr.time[k];
+    for (int i = 0; i < nx; ++i) w[1 + i] = tr.states(k, i);
+    for (int j = 0; j < nu; ++j) w[1 + nx + j] = tr.controls(k, j);
+    Eigen::VectorXd xd(nx);
+    dyn->eval(dyn_ws.get(), w.data(), xd.data());
+    xdot.push_back(xd);
+    rows = k + 1;
+    clear_fn->eval(clear_ws.get(), w.data(), clear.data());
+    if (k > 0 && *std::min_element(clear.begin(), clear.end()) > 0.0) {
+      g.lifted_off = true;
+      break;
+    }
+  }
 
   std::vector<std::string> cols = {"time"};
   cols.insert(cols.end(), sn.begin(), sn.end());
   cols.insert(cols.end(), cn.begin(), cn.end());
   for (const auto& q : coords) cols.push_back("qdd/" + q);
-  const int rows = static_cast<int>(r.time.size());
   g.table.columns = cols;
   g.table.data.resize(rows, static_cast<int>(cols.size()));
   for (int k = 0; k < rows; ++k) {
-    g.table.data(k, 0) = r.time[k];
-    g.table.data.row(k).segment(1, nx) = r.x[k].transpose();
-    g.table.data.row(k).segment(1 + nx, nu) = r.u[k].transpose();
-    g.table.data.row(k).segment(1 + nx + nu, nq) = r.xdot[k].segment(nq, nq).transpose();
+    g.table.data(k, 0) = tr.time[k];
+    g.table.data.row(k).segment(1, nx) = tr.states.row(k);
+    g.table.data.row(k).segment(1 + nx, nu) = tr.controls.row(k);
+    g.table.data.row(k).segment(1 + nx + nu, nq) = xdot[k].segment(nq, nq).transpose();
   }
   const auto com_fn = plant.outputs({"com/y", "com_velocity/y"});
   auto com_ws = com_fn->createWorkspace();
-  std::vector<double> w(1 + nx + nu), cv(2);
+  std::vector<double> cv(2);
   for (int k : {0, rows - 1}) {
-    w[0] = r.time[k];
-    for (int i = 0; i < nx; ++i) w[1 + i] = r.x[k][i];
-    for (int j = 0; j < nu; ++j) w[1 + nx + j] = r.u[k][j];
+    w[0] = tr.time[k];
+    for (int i = 0; i < nx; ++i) w[1 + i] = tr.states(k, i);
+    for (int j = 0; j < nu; ++j) w[1 + nx + j] = tr.controls(k, j);
     com_fn->eval(com_ws.get(), w.data(), cv.data());
     if (k == 0) g.com_height_start = cv[0];
     else g.com_velocity_liftoff = cv[1];
   }
-  g.lifted_off = r.stopped;
-  g.liftoff_time = r.time.back();
+  g.liftoff_time = tr.time[rows - 1];
   std::ostringstream os;
   os << "jump guess: " << (g.lifted_off ? "lift-off at " : "NO lift-off by ") << g.liftoff_time
      << " s, COM height " << g.com_height_start

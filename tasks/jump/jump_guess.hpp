@@ -16,8 +16,8 @@
 ///   - extensors ramp linearly from the start activation to 1 over `ramp_s`, the others stay at
 ///     the plant's minimum excitation;
 ///   - reserve controls tau/* keep the task's constant guess (`problem.guess.values`), else 0.
-/// The explicit plant (forward dynamics) is integrated with CVODES even when the task uses the
-/// implicit multibody formulation; rows carry qdd/<coordinate> = the forward-dynamics
+/// The explicit plant (forward dynamics) is integrated with CVODES (tasks::simulate, the
+/// integrator of `dynopt simulate`) even when the task uses the implicit multibody formulation; rows carry qdd/<coordinate> = the forward-dynamics
 /// accelerations so that an implicit task reads a consistent guess. The rollout stops at
 /// lift-off: the first output time at which every contact sphere is above the ground
 /// (every contact_clearance/* > 0). The .sto holds time, states, controls and qdd/ columns.
