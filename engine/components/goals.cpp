@@ -235,44 +235,133 @@ PathConstraint buildPathBounds(const PathBoundsConfig& c, const GoalContext& ctx
 void PeriodicPairConfig::validate(const ConfigChecker& c) const {
   if (sign != 1.0 && sign != -1.0) c.fail("sign", "must be +1 or -1, got " + formatNumber(sign));
   if (!std::isfinite(offset)) c.fail("offset", "must be finite");
+  const std::pair<const char*, const std::string*> sides[] = {{"from", &from}, {"to", &to}};
+  for (const auto& [key, p] : sides)
+    if (std::count(p->begin(), p->end(), '*') > 1 || p->find('?') != std::string::npos)
+      c.fail(key, "'" + *p + "': give a name or a pattern with one '*' (the '*' pairs the names)");
+  if ((from.find('*') == std::string::npos) != (to.find('*') == std::string::npos))
+    c.fail("to", "'from' and 'to' must both hold one '*' or both be names");
 }
 
 void PeriodicConfig::validate(const ConfigChecker& c) const {
-  if (states.empty() && map.empty())
-    c.fail("map", "give 'states' (x(tf) = x(t0)) and/or a 'map' of {from, to, sign, offset}");
+  if (states.empty() && controls.empty() && map.empty())
+    c.fail("map", "give 'states' (x(tf) = x(t0)), 'controls' (u(tf) = u(t0)) and/or a 'map' of "
+                  "{from, to, sign, offset}");
 }
+
+namespace {
+
+/// The rows of a periodic constraint with the variables already used on either side.
+class PeriodicRows {
+ public:
+  PeriodicRows(const Plant& plant, const GoalContext& ctx)
+      : el_(plant.endpointLayout()), ctx_(ctx) {
+    for (const auto& n : plant.stateNames()) names_.push_back(n);
+    for (const auto& n : plant.controlNames()) names_.push_back(n);
+    nx_ = plant.numStates();
+    from_.assign(names_.size(), "");
+    to_.assign(names_.size(), "");
+  }
+  const std::vector<std::string>& names() const { return names_; }
+  bool isState(int v) const { return v < nx_; }
+  /// y_to(tf) - sign y_from(t0) - offset = 0; v indexes states then controls.
+  void add(int from, int to, double sign, double offset, const std::string& key) {
+    claim(to_, to, "final", key);
+    claim(from_, from, "initial", key);
+    rows_.push_back({-offset, {{end(to, true), 1.0}, {end(from, false), -sign}}});
+  }
+  std::vector<LinearRow> take() { return std::move(rows_); }
+
+ private:
+  int end(int v, bool final) const {
+    if (isState(v)) return final ? el_.xf(v) : el_.x0(v);
+    return final ? el_.uf(v - nx_) : el_.u0(v - nx_);
+  }
+  void claim(std::vector<std::string>& used, int v, const char* side, const std::string& key) {
+    if (!used[v].empty())
+      ctx_.fail(key, "'" + names_[v] + "' is mapped twice at the " + side + " time (first by " +
+                         used[v] + "); each variable may appear once as 'from' and once as 'to'");
+    used[v] = key;
+  }
+  EndpointLayout el_;
+  const GoalContext& ctx_;
+  std::vector<std::string> names_, from_, to_;
+  int nx_ = 0;
+  std::vector<LinearRow> rows_;
+};
+
+}  // namespace
 
 EndpointConstraint buildPeriodic(const PeriodicConfig& c, const GoalContext& ctx) {
   const Plant& plant = *ctx.plant;
   const auto el = plant.endpointLayout();
-  const auto names = plant.stateNames();
-  std::vector<LinearRow> rows;
-  for (size_t k = 0; k < c.states.size(); ++k) {
-    int n = 0;
-    for (size_t i = 0; i < names.size(); ++i)
-      if (globMatch(c.states[k], names[i])) {
-        const int s = static_cast<int>(i);
-        rows.push_back({0.0, {{el.xf(s), 1.0}, {el.x0(s), -1.0}}});
-        ++n;
-      }
-    if (n == 0)
-      ctx.fail("states[" + std::to_string(k) + "]",
-               "no state matches '" + c.states[k] + "'" + didYouMean(c.states[k], names));
-  }
+  PeriodicRows rows(plant, ctx);
+  const auto& all = rows.names();
+  const auto identity = [&](const std::vector<std::string>& globs, const std::string& field,
+                            bool states) {
+    const auto names = states ? plant.stateNames() : plant.controlNames();
+    const int first = states ? 0 : plant.numStates();
+    for (size_t k = 0; k < globs.size(); ++k) {
+      const std::string key = field + "[" + std::to_string(k) + "]";
+      int n = 0;
+      for (size_t i = 0; i < names.size(); ++i)
+        if (globMatch(globs[k], names[i])) {
+          const int v = first + static_cast<int>(i);
+          rows.add(v, v, 1.0, 0.0, key);
+          ++n;
+        }
+      if (n == 0)
+        ctx.fail(key, std::string("no ") + (states ? "state" : "control") + " matches '" +
+                          globs[k] + "'" + didYouMean(globs[k], names));
+    }
+  };
+  identity(c.states, "states", true);
+  identity(c.controls, "controls", false);
   for (size_t k = 0; k < c.map.size(); ++k) {
     const auto& m = c.map[k];
     const std::string base = "map[" + std::to_string(k) + "]";
-    const int from = indexOf(names, m.from);
-    if (from < 0) ctx.fail(base + ".from", "no state '" + m.from + "'" + didYouMean(m.from, names));
-    const int to = indexOf(names, m.to);
-    if (to < 0) ctx.fail(base + ".to", "no state '" + m.to + "'" + didYouMean(m.to, names));
-    // x_to(tf) - sign * x_from(t0) - offset = 0
-    rows.push_back({-m.offset, {{el.xf(to), 1.0}, {el.x0(from), -m.sign}}});
+    const bool star = m.from.find('*') != std::string::npos;
+    // matches of 'from' and 'to' with the text their '*' stands for
+    std::vector<std::pair<int, std::string>> fm, tm;
+    for (int v = 0; v < static_cast<int>(all.size()); ++v) {
+      if (auto s = starValue(m.from, all[v])) fm.emplace_back(v, *s);
+      if (auto s = starValue(m.to, all[v])) tm.emplace_back(v, *s);
+    }
+    const auto none = [&](const std::string& p, const std::string& field) {
+      ctx.fail(base + "." + field, std::string(star ? "no state or control matches '"
+                                                    : "no state or control '") +
+                                       p + "'" + didYouMean(p, all));
+    };
+    if (fm.empty()) none(m.from, "from");
+    if (tm.empty()) none(m.to, "to");
+    const auto partner = [](const std::vector<std::pair<int, std::string>>& in,
+                            const std::string& s) {
+      for (const auto& [v, t] : in)
+        if (t == s) return v;
+      return -1;
+    };
+    for (const auto& [v, s] : tm)
+      if (partner(fm, s) < 0)
+        ctx.fail(base + ".to", "'" + all[v] + "' has no partner: nothing matching '" + m.from +
+                                   "' has '*' = '" + s + "'");
+    for (const auto& [f, s] : fm) {
+      const int t = partner(tm, s);
+      if (t < 0)
+        ctx.fail(base + ".from", "'" + all[f] + "' has no partner: nothing matching '" + m.to +
+                                     "' has '*' = '" + s + "'");
+      if (rows.isState(f) != rows.isState(t))
+        ctx.fail(base + ".to", "'" + all[f] + "' is a " + (rows.isState(f) ? "state" : "control") +
+                                   " but '" + all[t] + "' is a " +
+                                   (rows.isState(t) ? "state" : "control") +
+                                   "; map states onto states and controls onto controls");
+      rows.add(f, t, m.sign, m.offset, base);
+    }
   }
   EndpointConstraint ec;
   ec.name = c.name.empty() ? "periodic" : c.name;
-  const size_t n = rows.size();
-  ec.fn = makeLinearFunction(el.size(), std::move(rows), ec.name);
+  auto r = rows.take();
+  const size_t n = r.size();
+  ec.fn = makeLinearFunction(el.size(), std::move(r), ec.name);
   ec.lower.assign(n, 0.0);
   ec.upper.assign(n, 0.0);
   return ec;
@@ -334,7 +423,7 @@ void registerGoals(RegistrySet& reg) {
 
   auto& ends = endpointConstraintRegistry(reg);
   ends.add<PeriodicConfig>("periodic",
-                           "x_to(tf) = sign * x_from(t0) + offset for a user-given state map",
+                           "y_to(tf) = sign * y_from(t0) + offset for a map of states and controls",
                            buildPeriodic);
   ends.add<EndpointBoundsConfig>("endpoint_value",
                                  "lower <= q <= upper for a state, control, parameter or output "

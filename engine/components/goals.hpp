@@ -14,7 +14,8 @@
 ///  - `plant_output`: a named plant output integrated over the motion (its value at t0 or tf:
 ///    `endpoint_value`).
 /// Path constraints: `bounds` (lower <= q <= upper at every mesh point).
-/// Endpoint constraints: `periodic` (x_to(tf) = sign x_from(t0) + offset), `endpoint_value`.
+/// Endpoint constraints: `periodic` (y_to(tf) = sign y_from(t0) + offset for states and
+/// controls y, with name patterns pairing e.g. right onto left), `endpoint_value`.
 /// Point constraints: `bounds` (lower <= q <= upper at one normalised time tau = `at`, e.g. the
 /// jaw fully open at half the cycle; collocation needs tau on its grid).
 #include <limits>
@@ -180,6 +181,13 @@ PathConstraint buildPathBounds(const PathBoundsConfig& c, const GoalContext& ctx
 // ------------------------------------------------------------------------------------------
 // Endpoint constraints
 
+/// One entry of a periodic map: \f$y_{to}(t_f) = s\,y_{from}(t_0) + c\f$ for states or
+/// controls y (u(t0), u(tf) are the controls' values at the ends, which every transcription
+/// holds as NLP variables: first and last control slot). `from` and `to` are names or patterns
+/// with one `*`; each match of `from` pairs with the name `to` with the `*` replaced by the text
+/// the `*` stood for (as `problem.tied_controls` pairs names), so `{from: "*_r", to: "*_l"}`
+/// maps every right-side state and control onto its left partner; both must be states or both
+/// controls, and every match of `to` needs a partner.
 struct PeriodicPairConfig {
   std::string from;
   std::string to;
@@ -187,26 +195,36 @@ struct PeriodicPairConfig {
   double offset = 0.0;
   template <class V>
   void visit(V& v) {
-    v("from", from, "-", "state at the initial time", {.required = true});
-    v("to", to, "-", "state at the final time", {.required = true});
-    v("sign", sign, "-", "+1 or -1: x_to(tf) = sign * x_from(t0) + offset");
+    v("from", from, "-", "state or control at the initial time: a name or a pattern with one "
+      "'*'", {.required = true});
+    v("to", to, "-", "state or control at the final time: a name or a pattern with one '*' "
+      "(paired with 'from' by the text the '*' stands for)", {.required = true});
+    v("sign", sign, "-", "+1 or -1: y_to(tf) = sign * y_from(t0) + offset");
     v("offset", offset, "unit of 'to'", "offset added (e.g. forward travel of the pelvis)");
   }
   void validate(const ConfigChecker& c) const;
   bool operator==(const PeriodicPairConfig&) const = default;
 };
 
+/// `periodic`: y(tf) = y(t0) for the states matching `states` and the controls matching
+/// `controls`, and the rows of `map`. No variable may be the final-time side (`to`) of two rows
+/// nor the initial-time side (`from`) of two rows: a variable mapped twice is an error at the
+/// entry that maps it the second time. Variables in no row are free at tf (e.g. the forward
+/// position of a walking pelvis).
 struct PeriodicConfig {
   std::string name;
   std::vector<std::string> states;
+  std::vector<std::string> controls;
   std::vector<PeriodicPairConfig> map;
   template <class V>
   void visit(V& v) {
     v("name", name, "-", "label (empty = periodic)");
     v("states", states, "-", "globs of states with x(tf) = x(t0)");
+    v("controls", controls, "-", "globs of controls with u(tf) = u(t0)");
     v("map", map, "-",
-      "state map {from, to, sign, offset}: x_to(tf) = sign * x_from(t0) + offset (e.g. a "
-      "symmetric half gait cycle mapping right onto left)");
+      "state and control map {from, to, sign, offset}: y_to(tf) = sign * y_from(t0) + offset "
+      "(e.g. a symmetric half gait cycle: {from: '*_r', to: '*_l'} and {from: '*_l', to: "
+      "'*_r'})");
   }
   void validate(const ConfigChecker& c) const;
   bool operator==(const PeriodicConfig&) const = default;

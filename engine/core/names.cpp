@@ -24,6 +24,17 @@ bool globMatch(const std::string& p, const std::string& s) {
   return pi == p.size();
 }
 
+std::optional<std::string> starValue(const std::string& pattern, const std::string& name) {
+  const size_t star = pattern.find('*');
+  if (star == std::string::npos)
+    return name == pattern ? std::optional<std::string>("") : std::nullopt;
+  const std::string pre = pattern.substr(0, star), post = pattern.substr(star + 1);
+  if (name.size() < pre.size() + post.size() || name.compare(0, pre.size(), pre) != 0 ||
+      name.compare(name.size() - post.size(), post.size(), post) != 0)
+    return std::nullopt;
+  return name.substr(pre.size(), name.size() - pre.size() - post.size());
+}
+
 int editDistance(const std::string& a, const std::string& b) {
   std::vector<int> prev(b.size() + 1), cur(b.size() + 1);
   for (size_t j = 0; j <= b.size(); ++j) prev[j] = static_cast<int>(j);

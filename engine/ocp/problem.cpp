@@ -3,7 +3,6 @@
 #include "engine/core/names.hpp"
 
 #include <algorithm>
-#include <optional>
 
 namespace dynopt {
 
@@ -16,18 +15,6 @@ std::string text(const Bounds& b) {
 /// u_to in b  <=>  u_from in mapped(b) for u_to = sign * u_from.
 Bounds mapped(const Bounds& b, double sign) { return sign > 0 ? b : Bounds{-b.upper, -b.lower}; }
 
-/// The text the star of `pattern` stands for in `name` ("" for a pattern without a star), or
-/// nothing when `name` does not match. Patterns hold at most one '*' (checked by the caller).
-std::optional<std::string> starValue(const std::string& pattern, const std::string& name) {
-  const size_t star = pattern.find('*');
-  if (star == std::string::npos)
-    return name == pattern ? std::optional<std::string>("") : std::nullopt;
-  const std::string pre = pattern.substr(0, star), post = pattern.substr(star + 1);
-  if (name.size() < pre.size() + post.size() || name.compare(0, pre.size(), pre) != 0 ||
-      name.compare(name.size() - post.size(), post.size(), post) != 0)
-    return std::nullopt;
-  return name.substr(pre.size(), name.size() - pre.size() - post.size());
-}
 void checkBounds(const VariableInfo& v) {
   auto bad = [&](const Bounds& b, const char* what) {
     if (std::isnan(b.lower) || std::isnan(b.upper) || b.lower > b.upper)

@@ -197,7 +197,29 @@ std::vector<BadCase> badCases() {
                            "y } ] }\ntranscription:")}},
        "",
        "task\\.yaml:10:",
-       "problem.endpoint_constraints[0].map[0].to: no state 'y'"},
+       "problem.endpoint_constraints[0].map[0].to: no state or control 'y'"},
+      {"periodic_map_state_mapped_twice",
+       {{"task.yaml", edit("transcription:",
+                           "  endpoint_constraints:\n    - { type: periodic, states: [x], map: [ "
+                           "{ from: v, to: x, sign: -1 } ] }\ntranscription:")}},
+       "",
+       "task\\.yaml:10:45: ",
+       "problem.endpoint_constraints[0].map[0]: 'x' is mapped twice at the final time (first by "
+       "states[0])"},
+      {"periodic_map_state_onto_control",
+       {{"task.yaml", edit("transcription:",
+                           "  endpoint_constraints:\n    - { type: periodic, map: [ { from: x, to: "
+                           "u } ] }\ntranscription:")}},
+       "",
+       task,
+       "map[0].to: 'x' is a state but 'u' is a control"},
+      {"periodic_map_unpaired_star",
+       {{"task.yaml", edit("transcription:",
+                           "  endpoint_constraints:\n    - { type: periodic, map: [ { from: '*_r', "
+                           "to: '*_l' } ] }\ntranscription:")}},
+       "",
+       task,
+       "map[0].from: no state or control matches '*_r'"},
       {"periodic_sign_not_unit",
        {{"task.yaml", edit("transcription:",
                            "  endpoint_constraints:\n    - { type: periodic, map: [ { from: v, to: "

@@ -10,6 +10,11 @@
 
 #include <Eigen/Dense>
 
+#include "engine/function/derivative_check.hpp"
+#include "engine/solver/ipopt_solver.hpp"
+#include "engine/transcription/collocation.hpp"
+#include "tests/support/integrators.hpp"
+#include "tests/support/point_checks.hpp"
 #include "tests/support/task_fixture.hpp"
 
 using namespace dynopt;
@@ -250,4 +255,186 @@ TEST_F(GoalsTest, PointBoundsWithMultipleShooting) {
   for (int i = 0; i < s.trajectory.size(); ++i)
     if (std::abs(s.trajectory.time[i] - 0.5) < 1e-12) x_half = s.trajectory.states(i, 0);
   EXPECT_NEAR(x_half, c, 1e-6);
+}
+
+// ---- symmetric periodic maps over states and controls ---------------------------------------
+
+namespace {
+
+/// Integrators a_r, a_l and c: states x/a_r v/a_r x/a_l v/a_l x/c v/c (0..5), controls u/a_r
+/// u/a_l u/c (0..2).
+PlantPtr sidedIntegrators() { return known::makeIntegrators({"a_r", "a_l", "c"}); }
+
+EndpointConstraint periodic(const Plant& plant, const PeriodicConfig& c) {
+  GoalContext ctx;
+  ctx.plant = &plant;
+  return buildPeriodic(c, ctx);
+}
+
+/// The message of the InputError buildPeriodic throws ("" when none).
+std::string periodicError(const Plant& plant, const PeriodicConfig& c) {
+  try {
+    periodic(plant, c);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+PeriodicConfig halfCycleMap() {
+  PeriodicConfig c;
+  c.states = {"?/c"};  // a glob: x/c, v/c periodic
+  c.map = {{"*_r", "*_l", 1.0, 0.0}, {"*_l", "*_r", 1.0, 0.0}, {"u/c", "u/c", -1.0, 0.5}};
+  return c;
+}
+
+}  // namespace
+
+TEST(PeriodicMap, PairsRightAndLeftStatesAndControls) {
+  const auto plant = sidedIntegrators();
+  const auto el = plant->endpointLayout();
+  const EndpointConstraint ec = periodic(*plant, halfCycleMap());
+  // 2 identity rows, 3 + 3 sided rows (x, v, u of each side), 1 control row
+  ASSERT_EQ(ec.fn->numOutputs(), 9);
+  EXPECT_EQ(ec.lower, std::vector<double>(9, 0.0));
+  EXPECT_EQ(ec.upper, std::vector<double>(9, 0.0));
+  // values: r = y_to(tf) - sign y_from(t0) - offset at a random endpoint vector
+  const auto w = dynopt::testing::randomPoint(el.size(), -2.0, 2.0, 5);
+  std::vector<double> r(9);
+  ec.fn->eval(nullptr, w.data(), r.data());
+  const auto X0 = [&](int s) { return w[el.x0(s)]; };
+  const auto XF = [&](int s) { return w[el.xf(s)]; };
+  const auto U0 = [&](int j) { return w[el.u0(j)]; };
+  const auto UF = [&](int j) { return w[el.uf(j)]; };
+  const std::vector<double> want = {
+      XF(4) - X0(4), XF(5) - X0(5),                 // x/c, v/c
+      XF(2) - X0(0), XF(3) - X0(1), UF(1) - U0(0),  // *_r -> *_l: x, v, then u
+      XF(0) - X0(2), XF(1) - X0(3), UF(0) - U0(1),  // *_l -> *_r
+      UF(2) + U0(2) - 0.5};                         // u/c(tf) = -u/c(t0) + 0.5
+  ASSERT_EQ(r.size(), want.size());
+  for (size_t i = 0; i < want.size(); ++i) EXPECT_NEAR(r[i], want[i], 1e-14) << "row " << i;
+  dynopt::testing::expectDerivativesOk(*ec.fn, w);
+}
+
+TEST(PeriodicMap, FiniteDifferencesOfTheAssembledNlp) {
+  // the map in a transcribed problem: the collocation NLP's Jacobian (endpoint rows that couple
+  // the first and last states and control slots) against central differences, at a random point
+  const auto plant = sidedIntegrators();
+  for (const auto scheme : {CollocationScheme::Trapezoidal, CollocationScheme::HermiteSimpson}) {
+    ProblemBuilder b(plant);
+    b.setTime({0.0, {0.5, 2.0}, 1.0});
+    b.addEndpointConstraint(periodic(*plant, halfCycleMap()));
+    const auto pl = plant->pointLayout();
+    b.addCost({"effort", 1.0, CostKind::Integral,
+               makePowerSum(pl.size(), {{pl.u(0), 1.0, 0.0}, {pl.u(1), 1.0, 0.0}}, 2.0, 0.0,
+                            "u^2")});
+    const Problem p = b.build();
+    CollocationOptions o;
+    o.scheme = scheme;
+    o.intervals = 6;
+    DirectCollocation dc(p, o);
+    auto& nlp = dc.nlp();
+    const auto z = dynopt::testing::randomPoint(nlp.numVariables(), -0.5, 0.5, 3);
+    const auto r = checkNlp(nlp, z);
+    EXPECT_TRUE(r.ok(1e-6)) << r.max_error << " at " << r.worst << ", missing " << r.missing;
+  }
+}
+
+TEST(PeriodicMap, SymmetricHalfCycleKnownAnswer) {
+  // a_r moves 0 -> ... and a_l 1 -> ... in 1 s with the half-cycle map x_l(tf) = x_r(0),
+  // x_r(tf) = x_l(0), same for v and u: the optimum is the mirror pair x_l = 1 - x_r with
+  // x_r = 3t^2 - 2t^3 (v(0) = -v(1) forces v(0) = 0 at the optimum), J* = 12 + 12
+  const auto plant = known::makeIntegrators({"a_r", "a_l"});
+  ProblemBuilder b(plant);
+  b.setTime({0.0, {1.0, 1.0}});
+  b.setBounds("x/a_r", {0.0, 0.0}, BoundsPart::Initial);
+  b.setBounds("x/a_l", {1.0, 1.0}, BoundsPart::Initial);
+  PeriodicConfig c;
+  c.map = {{"*_r", "*_l", 1.0, 0.0}, {"*_l", "*_r", 1.0, 0.0}};
+  b.addEndpointConstraint(periodic(*plant, c));
+  const auto pl = plant->pointLayout();
+  b.addCost({"effort", 1.0, CostKind::Integral,
+             makePowerSum(pl.size(), {{pl.u(0), 1.0, 0.0}, {pl.u(1), 1.0, 0.0}}, 2.0, 0.0,
+                          "u^2")});
+  const Problem p = b.build();
+  CollocationOptions o;
+  o.scheme = CollocationScheme::HermiteSimpson;
+  o.intervals = 10;
+  DirectCollocation dc(p, o);
+  IpoptOptions io;
+  io.tolerance = 1e-10;
+  io.bound_relax_factor = 0.0;
+  io.progress = false;
+  const NlpResult res = IpoptSolver(io).solve(dc.nlp());
+  ASSERT_TRUE(res.converged()) << res.ipopt_message;
+  EXPECT_NEAR(res.objective, 24.0, 1e-6);
+  const Trajectory t = dc.unpack(res.z.data());
+  const int n = t.size() - 1;
+  // states x/a_r 0, v/a_r 1, x/a_l 2, v/a_l 3; controls u/a_r 0, u/a_l 1
+  EXPECT_NEAR(t.states(n, 2), t.states(0, 0), 1e-9);
+  EXPECT_NEAR(t.states(n, 0), t.states(0, 2), 1e-9);
+  EXPECT_NEAR(t.states(n, 3), t.states(0, 1), 1e-9);
+  EXPECT_NEAR(t.controls(n, 1), t.controls(0, 0), 1e-9);
+  EXPECT_NEAR(t.controls(n, 0), t.controls(0, 1), 1e-9);
+  EXPECT_NEAR(t.controls(0, 0), 6.0, 1e-6);  // u_r = 6 - 12 t
+  EXPECT_NEAR(t.controls(n, 1), 6.0, 1e-6);
+}
+
+TEST(PeriodicMap, BadMapsAreErrors) {
+  const auto plant = sidedIntegrators();
+  const auto err = [&](PeriodicConfig c) { return periodicError(*plant, c); };
+  PeriodicConfig c;
+  // unknown names, with the closest match
+  c.map = {{"x/a_r", "x/a_ll", 1.0, 0.0}};
+  EXPECT_NE(err(c).find("map[0].to: no state or control 'x/a_ll' (did you mean 'x/a_l'?)"),
+            std::string::npos)
+      << err(c);
+  c.map = {{"*_q", "*_l", 1.0, 0.0}};
+  EXPECT_NE(err(c).find("map[0].from: no state or control matches '*_q'"), std::string::npos);
+  c.map = {};
+  c.controls = {"u/d"};
+  EXPECT_NE(err(c).find("controls[0]: no control matches 'u/d'"), std::string::npos) << err(c);
+  // a state mapped twice, at tf (identity and a map row) and at t0 (two rows from one state)
+  c.controls = {};
+  c.states = {"x/*"};
+  c.map = {{"v/a_r", "x/a_l", 1.0, 0.0}};
+  EXPECT_NE(err(c).find("map[0]: 'x/a_l' is mapped twice at the final time (first by states[0])"),
+            std::string::npos)
+      << err(c);
+  c.states = {};
+  c.map = {{"x/a_r", "x/a_l", 1.0, 0.0}, {"x/a_r", "x/c", 1.0, 0.0}};
+  EXPECT_NE(err(c).find("map[1]: 'x/a_r' is mapped twice at the initial time (first by map[0])"),
+            std::string::npos)
+      << err(c);
+  // a state onto a control, and a pattern whose partner is missing
+  c.map = {{"x/*", "u/*", 1.0, 0.0}};
+  EXPECT_NE(err(c).find("map[0].to: 'x/a_r' is a state but 'u/a_r' is a control"),
+            std::string::npos)
+      << err(c);
+  c.map = {{"x/a_*", "x/*", 1.0, 0.0}};  // 'x/*' matches x/a_r with '*' = 'a_r': no x/a_a_r
+  EXPECT_NE(err(c).find("map[0].to: 'x/a_r' has no partner: nothing matching 'x/a_*' has '*' = "
+                        "'a_r'"),
+            std::string::npos)
+      << err(c);
+}
+
+TEST_F(GoalsTest, PeriodicMapPatternsAreCheckedAtTheirKey) {
+  EXPECT_NE(err({"problem.endpoint_constraints=[{type: periodic, map: [{from: 'x*', to: v}]}]"})
+                .find("problem.endpoint_constraints[0].map[0].to: 'from' and 'to' must both hold "
+                      "one '*' or both be names"),
+            std::string::npos);
+  EXPECT_NE(err({"problem.endpoint_constraints=[{type: periodic, map: [{from: '?', to: v}]}]"})
+                .find("map[0].from: '?': give a name or a pattern with one '*'"),
+            std::string::npos);
+  EXPECT_NE(err({"problem.endpoint_constraints=[{type: periodic, map: [{from: '**', to: "
+                 "'*'}]}]"})
+                .find("map[0].from: '**': give a name or a pattern with one '*'"),
+            std::string::npos);
+  // controls map like states: u(tf) = -u(t0) is satisfied by the rest-to-rest optimum
+  const Solution s = solved({"problem.endpoint_constraints=[{type: periodic, map: [{from: u, "
+                             "to: u, sign: -1}]}]"});
+  ASSERT_TRUE(s.converged);
+  EXPECT_NEAR(s.objective, 12.0, 1e-7);
+  const auto& t = s.trajectory;
+  EXPECT_NEAR(t.controls(t.size() - 1, 0), -t.controls(0, 0), 1e-8);
 }
