@@ -36,6 +36,10 @@ enum Part : unsigned {
 /// max(v, 0) by at most eps/2 (at v = 0), i.e. the apex by at most eps^2 / (8 g) = 1.3e-6 m.
 constexpr double kApexSpeedSmoothing = 0.01;
 
+/// Smoothing length of contact_gap (m): the soft minimum of n sphere-pair gaps lies within
+/// [min - eps ln n, min], i.e. at most 2.8 mm below the exact minimum for 4 x 4 spheres.
+constexpr double kGapSmoothing = 1e-3;
+
 struct OutputKind;
 
 /// One output resolved against the model: its kind and the values of its placeholders.
@@ -174,6 +178,40 @@ void bodySeparation(const KinematicPoint<T>& p, const OutputRow& r, T& y) {
   y = pointPosition(p.sk, r.body[0], InPoint<T>(o))[2] -
       pointPosition(p.sk, r.body[1], InPoint<T>(o))[2];
 }
+/// contact_gap/A/B: the mediolateral (ground z) gap between the contact spheres of body A and
+/// those of body B, positive while every sphere of A lies on the +z side of every sphere of B:
+/// \f[ g = -\epsilon \ln \sum_{a \in A, b \in B} \exp(-d_{ab}/\epsilon), \qquad
+///     d_{ab} = (z_a - r_a) - (z_b + r_b), \f]
+/// a soft minimum of the pair gaps (\f$z\f$ sphere centre, \f$r\f$ radius; \f$\epsilon\f$ =
+/// kGapSmoothing), evaluated as \f$d_{min} - \epsilon \ln \sum \exp(-(d_{ab} - d_{min})/\epsilon)\f$.
+template <class T>
+void contactGap(const KinematicPoint<T>& p, const OutputRow& r, T& y) {
+  using std::exp;
+  using std::log;
+  const Core& c = p.c;
+  const auto gap = [&](int a, int b) -> T {  // T, not an AD expression of dead temporaries
+    const Vector3<T> la = c.contact_loc[a].template cast<T>();
+    const Vector3<T> lb = c.contact_loc[b].template cast<T>();
+    const T za = pointPosition(p.sk, c.contact_body[a], InPoint<T>(la))[2];
+    const T zb = pointPosition(p.sk, c.contact_body[b], InPoint<T>(lb))[2];
+    return (za - c.contacts[a].parameters().radius) - (zb + c.contacts[b].parameters().radius);
+  };
+  const auto pairs = [&](auto&& f) {
+    for (int a = 0; a < c.nc; ++a)
+      if (c.contact_body[a] == r.body[0])
+        for (int b = 0; b < c.nc; ++b)
+          if (c.contact_body[b] == r.body[1]) f(gap(a, b));
+  };
+  T dmin = T(0.0);
+  bool first = true;
+  pairs([&](const T& d) {
+    if (first || value(d) < value(dmin)) dmin = d;
+    first = false;
+  });
+  T sum = T(0.0);
+  pairs([&](const T& d) { sum += exp(-(d - dmin) / kGapSmoothing); });
+  y = dmin - kGapSmoothing * log(sum);
+}
 template <class T>
 void metabolicTerm(const MusclePoint<T>& p, const OutputRow& r, T& y) {
   const MetabolicRates<T>& q = *p.rates;
@@ -228,6 +266,19 @@ const OutputKind kOutputKinds[] = {
      .columns = positionColumns,
      .offered = [](const Core&, const OutputRow& r) { return r.body[0] < r.body[1]; },
      .kinematic = [](const auto& p, const OutputRow& r, auto& y) { bodySeparation(p, r, y); }},
+    {.pattern = "contact_gap/{body}/{body}",
+     .unit = "m",
+     .parts = kKinematics,
+     .columns = positionColumns,
+     .offered =
+         [](const Core& c, const OutputRow& r) {
+           const auto has = [&](int b) {
+             return std::find(c.contact_body.begin(), c.contact_body.end(), b) !=
+                    c.contact_body.end();
+           };
+           return r.body[0] != r.body[1] && has(r.body[0]) && has(r.body[1]);
+         },
+     .kinematic = [](const auto& p, const OutputRow& r, auto& y) { contactGap(p, r, y); }},
     {.pattern = "metabolic_rate",
      .unit = "W",
      .parts = kMuscles | kMetabolics,

@@ -28,7 +28,9 @@
 /// mass centre reaches in free flight; \f$\epsilon\f$ = 0.01 m/s), grf/{group,total}/{x,y,z} (N),
 /// marker/<marker>/{x,y,z} (m), marker_velocity/<marker>/{x,y,z} (m/s),
 /// separation/<bodyA>/<bodyB> (m: z of A's origin minus z of B's, ground frame; each pair once,
-/// A before B in model order), metabolic_rate, metabolic_rate_with_basal, metabolic/<term>,
+/// A before B in model order), contact_gap/<bodyA>/<bodyB> (m: soft minimum over the pairs of
+/// contact spheres on A and on B of the z gap (z_a - r_a) - (z_b + r_b), smoothing 1 mm, for
+/// bodies that both carry spheres: e.g. the feet not crossing), metabolic_rate, metabolic_rate_with_basal, metabolic/<term>,
 /// metabolic_rate/<muscle> (W), muscle_force/<muscle> (N).
 ///
 /// Implicit multibody option (Falisse et al. 2019): accelerations become controls

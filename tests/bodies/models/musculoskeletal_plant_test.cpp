@@ -414,6 +414,79 @@ TEST(MusculoskeletalPlant, ApexHeightIsTheBallisticPeakOfTheMassCentre) {
   EXPECT_THROW(weightless.outputs({"com/apex_height"}), InputError);
 }
 
+TEST(MusculoskeletalPlant, ContactGapIsTheSoftMinimumZGapOfTwoBodiesSpheres) {
+  // spheres on the thigh (two, radius 0.02 m) and the shank (the model's two heel spheres plus
+  // one of radius 0.015 m), each with a marker at its centre
+  ModelDescription m = spatialModel();
+  const std::vector<std::pair<std::string, Eigen::Vector3d>> thigh = {
+      {"thigh", {0.02, -0.2, 0.12}}, {"thigh", {-0.03, -0.3, 0.08}}};
+  for (size_t i = 0; i < thigh.size(); ++i) {
+    ContactSpec c;
+    c.name = "thigh" + std::to_string(i);
+    c.body = thigh[i].first;
+    c.location = thigh[i].second;
+    c.parameters.radius = 0.02;
+    m.contacts.push_back(c);
+  }
+  ContactSpec extra;
+  extra.name = "shank_extra";
+  extra.body = "shank_r";
+  extra.location = {0.05, -0.3, -0.04};
+  extra.parameters.radius = 0.015;
+  m.contacts.push_back(extra);
+  for (size_t c = 0; c < m.contacts.size(); ++c)
+    m.markers.push_back({"c" + std::to_string(c), m.contacts[c].body, m.contacts[c].location});
+  const MusculoskeletalPlant p(m, smallPaths());
+  const auto names = p.outputNames();
+  const auto has = [&](const std::string& n) {
+    return std::find(names.begin(), names.end(), n) != names.end();
+  };
+  // both orders of the two bodies with spheres; none for a body without spheres or with itself
+  EXPECT_TRUE(has("contact_gap/thigh/shank_r"));
+  EXPECT_TRUE(has("contact_gap/shank_r/thigh"));
+  EXPECT_FALSE(has("contact_gap/pelvis/shank_r"));
+  EXPECT_FALSE(has("contact_gap/thigh/thigh"));
+  EXPECT_EQ(p.outputUnit("contact_gap/thigh/shank_r"), "m");
+  std::vector<std::string> n = {"contact_gap/thigh/shank_r", "contact_gap/shank_r/thigh"};
+  for (size_t c = 0; c < m.contacts.size(); ++c) n.push_back("marker/c" + std::to_string(c) + "/z");
+  const double eps = 1e-3;
+  for (unsigned seed : {51u, 52u, 53u, 54u}) {
+    const auto w = randomState(p, seed);
+    const auto y = evalOutputs(p, n, w);
+    const auto z = [&](size_t c) { return y[2 + c]; };
+    const auto r = [&](size_t c) { return m.contacts[c].parameters.radius; };
+    for (int order = 0; order < 2; ++order) {
+      const std::string A = order == 0 ? "thigh" : "shank_r";
+      double sum = 0.0, dmin = 1e9;
+      int pairs = 0;
+      for (size_t a = 0; a < m.contacts.size(); ++a)
+        for (size_t b = 0; b < m.contacts.size(); ++b) {
+          if (m.contacts[a].body != A || m.contacts[b].body == A) continue;
+          const double d = (z(a) - r(a)) - (z(b) + r(b));
+          sum += std::exp(-d / eps);
+          dmin = std::min(dmin, d);
+          ++pairs;
+        }
+      ASSERT_EQ(pairs, 6);
+      // the formula (the pair gaps here are a few cm, so exp(-d/eps) is well inside double)
+      EXPECT_NEAR(y[order], -eps * std::log(sum), 1e-12) << A;
+      EXPECT_LE(y[order], dmin + 1e-15);
+      EXPECT_GE(y[order], dmin - eps * std::log(6.0));
+    }
+    const auto rep = checkPointFunction(*p.outputs({n[0], n[1]}), w, 1e-6, 1e-6);
+    EXPECT_TRUE(rep.ok(1e-6)) << rep.max_error << " at " << rep.worst << " missing "
+                              << rep.missing;
+  }
+  // derivatives along a sweep of the hip and knee, where the closest pair changes
+  auto w = randomState(p, 55u);
+  for (double q = -1.2; q <= 1.2; q += 0.1) {
+    w[p.pointLayout().x(1)] = q;
+    w[p.pointLayout().x(2)] = -0.5 * q;
+    const auto rep = checkPointFunction(*p.outputs({n[0], n[1]}), w, 1e-6, 1e-6);
+    EXPECT_TRUE(rep.ok(1e-6)) << q << ": " << rep.max_error << " at " << rep.worst;
+  }
+}
+
 TEST(MusculoskeletalPlant, SeparationIsTheZDistanceOfTwoBodyOrigins) {
   const MusculoskeletalPlant p(spatialModel(), smallPaths());
   const auto names = p.outputNames();
