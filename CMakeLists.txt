@@ -57,6 +57,7 @@ set(DYNOPT_DEPS_tasks_musculoskeletal dynopt_bodies_models dynopt_engine_config
   dynopt_engine_integration dynopt_engine_io dynopt_engine_solver)
 set(DYNOPT_DEPS_tasks_results dynopt_tasks_musculoskeletal)
 set(DYNOPT_DEPS_tasks_report dynopt_tasks_results dynopt_engine_study)
+set(DYNOPT_DEPS_tasks_walk dynopt_tasks_results dynopt_engine_study dynopt_engine_components)
 set(DYNOPT_DEPS_speech_jaw dynopt_tasks_results)
 
 foreach(module engine bodies tasks speech)
@@ -113,7 +114,8 @@ list(REMOVE_ITEM _app_src ${PROJECT_SOURCE_DIR}/app/main.cpp)
 add_library(dynopt_app STATIC ${_app_src})
 target_include_directories(dynopt_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dynopt_app PUBLIC dynopt_engine_components dynopt_engine_study
-  dynopt_engine_sweep dynopt_tasks_examples dynopt_tasks_report dynopt_speech_jaw)
+  dynopt_engine_sweep dynopt_tasks_examples dynopt_tasks_report dynopt_tasks_walk
+  dynopt_speech_jaw)
 add_executable(dynopt ${PROJECT_SOURCE_DIR}/app/main.cpp)
 target_link_libraries(dynopt PRIVATE dynopt_app)
 

@@ -26,6 +26,7 @@ int cmdImportOsim(const Args& args); ///< `dynopt import-osim IN.osim ...` (cmd_
 int cmdSpeech(const Args& args);     ///< `dynopt speech metrics|cache-paths ...` (cmd_speech.cpp)
 int cmdReport(const Args& args);     ///< `dynopt report DIR [-o FILE]` (cmd_report.cpp)
 int cmdModel(const Args& args);      ///< `dynopt model fit-paths MODEL.yaml...` (cmd_model.cpp)
+int cmdWalk(const Args& args);       ///< `dynopt walk metrics|template ...` (cmd_walk.cpp)
 
 /// Ctrl-C: the first stops the solver (or the simulation) after the current iteration (step),
 /// the second aborts at once (interrupt.cpp).

@@ -37,6 +37,8 @@ const char* const kUsage =
     "  model fit-paths M   fit a model file's stale path surrogates and store them in it\n"
     "  model equilibrium M static start state of a pose (minimal activations), a task fragment\n"
     "  speech metrics DIR  post-process jaw-cycle results (speech_metrics.json, speech/README.md)\n"
+    "  walk metrics DIR    post-process walk results (walk_metrics.json, gait_curves.csv)\n"
+    "  walk template TASK  kinematic template of a walk's half cycle (its initial guess)\n"
     "  report DIR          write DIR/report.html: summary, plots, animation (run or sweep folder)\n"
     "\n"
     "options:\n"
@@ -72,12 +74,13 @@ int main(int argc, char** argv) {
     if (cmd == "model") return cmdModel(rest);
     if (cmd == "import-osim") return cmdImportOsim(rest);
     if (cmd == "speech") return cmdSpeech(rest);
+    if (cmd == "walk") return cmdWalk(rest);
     if (cmd == "simulate") return cmdSimulate(rest);
     if (cmd == "sweep") return cmdSweep(argc - 2, argv + 2, argv[0]);
     throw dynopt::InputError("unknown command '" + cmd + "'" +
                              dynopt::didYouMean(cmd, {"run", "check", "describe", "sweep",
                                                       "simulate", "import-osim", "speech",
-                                                      "report", "model"}) +
+                                                      "report", "model", "walk"}) +
                              " (dynopt --help lists the commands)");
   } catch (const dynopt::ConfigError& e) {
     std::cerr << e.what() << "\n";

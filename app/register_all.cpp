@@ -6,6 +6,7 @@
 #include "tasks/examples/register_examples.hpp"
 #include "tasks/musculoskeletal/register_musculoskeletal.hpp"
 #include "tasks/report/register_report.hpp"
+#include "tasks/walk/register_walk.hpp"
 
 namespace dynopt::app {
 
@@ -14,6 +15,7 @@ void registerAll(RegistrySet& reg) {
   tasks::registerExamples(reg);
   tasks::registerMusculoskeletal(reg);
   speech::registerSpeech(reg);
+  tasks::registerWalk(reg);    // before the report, which shows walk_metrics.json
   tasks::registerReport(reg);  // last: post steps run in order, the report shows the others' files
 }
 
