@@ -183,7 +183,8 @@ void bodySeparation(const KinematicPoint<T>& p, const OutputRow& r, T& y) {
 /// \f[ g = -\epsilon \ln \sum_{a \in A, b \in B} \exp(-d_{ab}/\epsilon), \qquad
 ///     d_{ab} = (z_a - r_a) - (z_b + r_b), \f]
 /// a soft minimum of the pair gaps (\f$z\f$ sphere centre, \f$r\f$ radius; \f$\epsilon\f$ =
-/// kGapSmoothing), evaluated as \f$d_{min} - \epsilon \ln \sum \exp(-(d_{ab} - d_{min})/\epsilon)\f$.
+/// kGapSmoothing), evaluated as
+/// \f$d_{min} - \epsilon \ln \sum \exp(-(d_{ab} - d_{min})/\epsilon)\f$.
 template <class T>
 void contactGap(const KinematicPoint<T>& p, const OutputRow& r, T& y) {
   using std::exp;

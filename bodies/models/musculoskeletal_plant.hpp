@@ -30,8 +30,9 @@
 /// separation/<bodyA>/<bodyB> (m: z of A's origin minus z of B's, ground frame; each pair once,
 /// A before B in model order), contact_gap/<bodyA>/<bodyB> (m: soft minimum over the pairs of
 /// contact spheres on A and on B of the z gap (z_a - r_a) - (z_b + r_b), smoothing 1 mm, for
-/// bodies that both carry spheres: e.g. the feet not crossing), metabolic_rate, metabolic_rate_with_basal, metabolic/<term>,
-/// metabolic_rate/<muscle> (W), muscle_force/<muscle> (N).
+/// bodies that both carry spheres: e.g. the feet not crossing), metabolic_rate,
+/// metabolic_rate_with_basal, metabolic/<term>, metabolic_rate/<muscle> (W),
+/// muscle_force/<muscle> (N).
 ///
 /// Implicit multibody option (Falisse et al. 2019): accelerations become controls
 /// qdd/<coordinate>, \f$\dot v = \ddot q\f$, and the inverse-dynamics residual

@@ -35,8 +35,8 @@ TEST_F(StudyTest, SemanticErrorsPointAtTheirKey) {
             "'u'?)");
   EXPECT_NE(buildError(kDi, {"problem.endpoint_constraints=[{type: periodic, map: [{from: x, to: "
                              "vv}]}]"})
-                .find(":1:64: problem.endpoint_constraints[0].map[0].to: no state 'vv' (did you "
-                      "mean 'v'?)"),
+                .find(":1:64: problem.endpoint_constraints[0].map[0].to: no state or control "
+                      "'vv' (did you mean 'v'?)"),
             std::string::npos);
   EXPECT_NE(
       buildError(kDi, {"problem.costs=[{type: plant_output, output: powr}]"})

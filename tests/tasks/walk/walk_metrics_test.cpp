@@ -42,8 +42,8 @@ std::string walkTask(bool symmetric = true) {
          "\nproblem:\n  time: { initial: 0.0, final: [0.4, 0.7] }\n"
          "  costs:\n    - { type: plant_output, output: metabolic_rate_with_basal, normalise: "
          "displacement, displacement: { state: q/pelvis_tx } }\n"
-         "  endpoint_constraints:\n    - { type: periodic, states: ['?/pelvis_tilt', '?/pelvis_ty', "
-         "'v/pelvis_tx'" +
+         "  endpoint_constraints:\n    - { type: periodic, states: ['?/pelvis_tilt', "
+         "'?/pelvis_ty', 'v/pelvis_tx'" +
          std::string(symmetric ? "], map: [ { from: '*_r', to: '*_l' }, { from: '*_l', to: "
                                  "'*_r' } ] }\n"
                                : ", '*_r', '*_l'] }\n") +
