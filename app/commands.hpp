@@ -27,6 +27,7 @@ int cmdSpeech(const Args& args);     ///< `dynopt speech metrics|cache-paths ...
 int cmdReport(const Args& args);     ///< `dynopt report DIR [-o FILE]` (cmd_report.cpp)
 int cmdJump(const Args& args);       ///< `dynopt jump guess|metrics ...` (cmd_jump.cpp)
 int cmdModel(const Args& args);      ///< `dynopt model fit-paths MODEL.yaml...` (cmd_model.cpp)
+int cmdWalk(const Args& args);       ///< `dynopt walk metrics|template ...` (cmd_walk.cpp)
 
 /// Ctrl-C: the first stops the solver (or the simulation) after the current iteration (step),
 /// the second aborts at once (interrupt.cpp).

@@ -39,6 +39,8 @@ const char* const kUsage =
     "  speech metrics DIR  post-process jaw-cycle results (speech_metrics.json, speech/README.md)\n"
     "  jump guess TASK     first guess of a jump task by forward simulation (.sto)\n"
     "  jump metrics DIR    jump height, take-off, ground forces, onsets (jump_metrics.json)\n"
+    "  walk metrics DIR    post-process walk results (walk_metrics.json, gait_curves.csv)\n"
+    "  walk template TASK  kinematic template of a walk's half cycle (its initial guess)\n"
     "  report DIR          write DIR/report.html: summary, plots, animation (run or sweep folder)\n"
     "\n"
     "options:\n"
@@ -75,12 +77,13 @@ int main(int argc, char** argv) {
     if (cmd == "import-osim") return cmdImportOsim(rest);
     if (cmd == "speech") return cmdSpeech(rest);
     if (cmd == "jump") return cmdJump(rest);
+    if (cmd == "walk") return cmdWalk(rest);
     if (cmd == "simulate") return cmdSimulate(rest);
     if (cmd == "sweep") return cmdSweep(argc - 2, argv + 2, argv[0]);
     throw dynopt::InputError("unknown command '" + cmd + "'" +
                              dynopt::didYouMean(cmd, {"run", "check", "describe", "sweep",
                                                       "simulate", "import-osim", "speech",
-                                                      "jump", "report", "model"}) +
+                                                      "jump", "report", "model", "walk"}) +
                              " (dynopt --help lists the commands)");
   } catch (const dynopt::ConfigError& e) {
     std::cerr << e.what() << "\n";

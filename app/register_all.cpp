@@ -7,6 +7,7 @@
 #include "tasks/jump/register_jump.hpp"
 #include "tasks/musculoskeletal/register_musculoskeletal.hpp"
 #include "tasks/report/register_report.hpp"
+#include "tasks/walk/register_walk.hpp"
 
 namespace dynopt::app {
 
@@ -16,6 +17,7 @@ void registerAll(RegistrySet& reg) {
   tasks::registerMusculoskeletal(reg);
   speech::registerSpeech(reg);
   tasks::registerJump(reg);    // before the report, which shows jump_metrics.json
+  tasks::registerWalk(reg);    // before the report, which shows walk_metrics.json
   tasks::registerReport(reg);  // last: post steps run in order, the report shows the others' files
 }
 
