@@ -115,8 +115,9 @@ int cmdCheck(const Args& args) {
   std::cout << study.guessViolations();
   if (t.check_derivatives) {
     const auto r = study.checkDerivatives();
-    std::cout << "derivative check: max relative error " << r.max_error << " ("
-              << (r.ok(1e-6) ? "ok" : "exceeds 1e-6") << ")\n";
+    std::cout << "derivative check: max relative error " << r.max_error << " over "
+              << r.checked << " entries (" << (r.ok(1e-6) ? "ok" : "exceeds 1e-6: ")
+              << (r.ok(1e-6) ? "" : r.verdict(1e-6)) << ")\n";
   }
   std::cout << "ok: " << t.file << " is a valid task\n";
   return kExitOk;

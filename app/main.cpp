@@ -9,6 +9,7 @@
 /// written); 3 the solver did not converge (results still written, summary.json says
 /// converged = false and why). Ctrl-C stops Ipopt after the current iteration and still writes
 /// the results (status "interrupted", exit 3); a second Ctrl-C aborts at once.
+#include <csignal>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -49,6 +50,10 @@ const char* const kUsage =
 
 int main(int argc, char** argv) {
   using namespace dynopt::app;
+  // A file-size limit (ulimit -f) or quota then makes write(2) fail with EFBIG, which the
+  // writers report and clean up after (no half-written temporary folder), instead of SIGXFSZ
+  // killing the process mid-write.
+  std::signal(SIGXFSZ, SIG_IGN);
   std::vector<std::string> args(argv + 1, argv + argc);
   try {
     if (args.empty()) {

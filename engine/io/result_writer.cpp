@@ -1,6 +1,8 @@
 #include "engine/io/result_writer.hpp"
 
 #include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -114,6 +116,69 @@ void checkReplaceable(const fs::path& dir) {
 
 }  // namespace
 
+namespace {
+/// Temporary siblings `.NAME.tmp-*` / `.NAME.old-*` of a run that was killed while writing
+/// (SIGKILL, power loss). Only called under the folder's lock, so no live run owns them.
+void removeLeftovers(const fs::path& parent, const std::string& name) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(parent, ec)) {
+    const std::string f = e.path().filename().string();
+    for (const char* tag : {".tmp-", ".old-"}) {
+      const std::string prefix = "." + name + tag;
+      if (f.rfind(prefix, 0) == 0) fs::remove_all(e.path(), ec);
+    }
+  }
+}
+}  // namespace
+
+ResultFolderLock::ResultFolderLock(const fs::path& dir_in) {
+  const fs::path dir = normalDir(dir_in);
+  const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  if (ec) throw InputError(parent.string() + ": cannot create the folder (" + ec.message() + ")");
+  file_ = parent / ("." + dir.filename().string() + ".lock");
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    const int fd = ::open(file_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd < 0)
+      throw InputError(dir.string() + ": cannot write the results here (" + file_.string() +
+                       ": " + std::strerror(errno) + ")");
+    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+      const int err = errno;
+      char pid[32] = {0};
+      const ssize_t k = ::pread(fd, pid, sizeof pid - 1, 0);
+      ::close(fd);
+      if (err == EWOULDBLOCK)
+        throw InputError(dir.string() + ": another dynopt run (pid " +
+                         (k > 0 ? std::string(pid, static_cast<size_t>(k)) : "?") +
+                         ") is writing this results folder (" + file_.string() +
+                         " is locked); choose another -o DIR or wait for it");
+      throw InputError(file_.string() + ": cannot lock (" + std::strerror(err) + ")");
+    }
+    // the holder before us may have removed the file between our open and flock: only a lock
+    // on the file that is still at the path counts
+    struct stat a {}, b {};
+    if (::fstat(fd, &a) == 0 && ::stat(file_.c_str(), &b) == 0 && a.st_ino == b.st_ino &&
+        a.st_dev == b.st_dev) {
+      const std::string me = std::to_string(::getpid());
+      if (::ftruncate(fd, 0) == 0 && ::pwrite(fd, me.data(), me.size(), 0) < 0) {
+        // the pid is only for the other run's message
+      }
+      fd_ = fd;
+      removeLeftovers(parent, dir.filename().string());
+      return;
+    }
+    ::close(fd);
+  }
+  throw InputError(file_.string() + ": cannot lock (the file keeps being replaced)");
+}
+
+ResultFolderLock::~ResultFolderLock() {
+  if (fd_ < 0) return;
+  ::unlink(file_.c_str());  // while still holding the lock (see the constructor's check)
+  ::close(fd_);
+}
+
 void checkResultFolder(const fs::path& dir_in, bool force) {
   if (dir_in.empty()) throw InputError("output.dir is empty");
   const fs::path dir = normalDir(dir_in);
@@ -150,6 +215,10 @@ std::string summaryJson(const Solution& s) {
                {"nlp_evaluation_s", num(s.eval_seconds)},
                {"ipopt_internal_s", num(s.solve_seconds - s.eval_seconds)},
                {"setup_s", num(s.setup_seconds)}};
+  j["memory"] = {{"peak_rss_mb", num(s.peak_rss_mb)}};  // MB = 10^6 bytes (getrusage)
+  if (!s.stop_reason.empty()) j["stop_reason"] = s.stop_reason;
+  j["iterate"] = s.iterate;
+  j["nonfinite_evaluations"] = s.nonfinite_evaluations;
   j["problem"] = {{"variables", s.size.variables},
                   {"constraints", s.size.constraints},
                   {"jacobian_nonzeros", s.size.jacobian_nonzeros},
@@ -170,7 +239,11 @@ std::string summaryJson(const Solution& s) {
                              {"worst", d.worst},
                              {"checked", d.checked},
                              {"missing", d.missing},
-                             {"ok", d.ok(1e-6)}};
+                             {"refined", d.refined},
+                             {"wrong", d.wrong},
+                             {"unresolved", d.unresolved},
+                             {"ok", d.ok(1e-6)},
+                             {"verdict", d.verdict(1e-6)}};
   }
   j["task_file"] = s.task_file;
   j["dynopt_version"] = dynoptVersion();

@@ -30,6 +30,27 @@ struct ResultOptions {
 /// Throws InputError if `dir` exists (and `force` is false) or is not a directory.
 void checkResultFolder(const std::filesystem::path& dir, bool force);
 
+/// One run's exclusive claim on a results folder, held from before the solve until the folder
+/// is written: `flock(2)` on the hidden sibling `.NAME.lock` (created, removed on release). A
+/// second run into the same folder fails at once with InputError instead of solving and then
+/// losing the race for the rename. The kernel drops the lock when the process dies (also by
+/// SIGKILL), so a crash leaves no stale claim; the temporary siblings such a crash leaves behind
+/// (`.NAME.tmp-*`, `.NAME.old-*`) are removed by the next run that takes the lock. Creating the
+/// lock file is also the early test
+/// that the output location is writable (its parent folders are created here).
+class ResultFolderLock {
+ public:
+  explicit ResultFolderLock(const std::filesystem::path& dir);
+  ~ResultFolderLock();
+  ResultFolderLock(const ResultFolderLock&) = delete;
+  ResultFolderLock& operator=(const ResultFolderLock&) = delete;
+  const std::filesystem::path& file() const { return file_; }
+
+ private:
+  int fd_ = -1;
+  std::filesystem::path file_;
+};
+
 /// summary.json text.
 std::string summaryJson(const Solution& s);
 

@@ -35,6 +35,12 @@ struct Solution {
   double solve_seconds = 0.0;  ///< wall time of the solve
   double eval_seconds = 0.0;   ///< time spent in NLP evaluations
   double setup_seconds = 0.0;  ///< building plant, problem, transcription and guess
+  double peak_rss_mb = 0.0;    ///< peak resident memory of the process, MB (10^6 bytes)
+  std::string stop_reason;     ///< why the solve stopped early or failed ("" otherwise)
+  /// Which iterate the results hold: "final" (Ipopt's last), "last_finite" (the last accepted
+  /// iterate with finite values, when Ipopt ended on NaN/Inf) or "start_point".
+  std::string iterate = "final";
+  long nonfinite_evaluations = 0;  ///< NLP evaluations that returned NaN or Inf
   double final_time = 0.0;     ///< s
   ProblemSize size;
   std::string plant, transcription, hessian;

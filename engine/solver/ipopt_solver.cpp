@@ -5,6 +5,7 @@
 #include <IpTNLP.hpp>
 
 #include <malloc.h>
+#include <sys/resource.h>
 
 #include <cmath>
 #include <cstdio>
@@ -23,6 +24,12 @@ std::atomic<bool>& stopRequested() {
   return flag;
 }
 
+double peakResidentMegabytes() {
+  struct rusage ru {};
+  if (::getrusage(RUSAGE_SELF, &ru) != 0) return 0.0;
+  return static_cast<double>(ru.ru_maxrss) * 1024.0 / 1e6;  // Linux: ru_maxrss in KiB
+}
+
 const char* toString(SolveStatus s) {
   switch (s) {
     case SolveStatus::Converged: return "converged";
@@ -30,6 +37,7 @@ const char* toString(SolveStatus s) {
     case SolveStatus::MaxIterations: return "max_iterations";
     case SolveStatus::Interrupted: return "interrupted";
     case SolveStatus::WallTime: return "wall_time_limit";
+    case SolveStatus::MemoryLimit: return "memory_limit";
     case SolveStatus::Infeasible: return "infeasible";
     case SolveStatus::Failed: return "failed";
   }
@@ -66,21 +74,26 @@ class Adapter final : public Ipopt::TNLP {
     if (init_x) nlp_.startPoint(x);
     return !init_z && !init_lambda;
   }
-  bool eval_f(Index, const Number* x, bool, Number& f) override {
+  bool eval_f(Index n, const Number* x, bool, Number& f) override {
     ScopedTimer t(eval_s_);
     f = nlp_.objective(x);
-    return std::isfinite(f);
+    if (!std::isfinite(f)) return failed();
+    f_x_.assign(x, x + n);
+    if (nlp_.numConstraints() == 0) g_x_ = f_x_;
+    noteFinite(n, x);
+    return true;
   }
   bool eval_grad_f(Index n, const Number* x, bool, Number* g) override {
     ScopedTimer t(eval_s_);
     nlp_.gradient(x, g);
-    return true;
+    return allFinite(g, n) || failed();
   }
-  bool eval_g(Index, const Number* x, bool, Index m, Number* g) override {
+  bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
     ScopedTimer t(eval_s_);
     nlp_.constraints(x, g);
-    for (Index i = 0; i < m; ++i)
-      if (!std::isfinite(g[i])) return false;
+    if (!allFinite(g, m)) return failed();
+    g_x_.assign(x, x + n);
+    noteFinite(n, x);
     return true;
   }
   bool eval_jac_g(Index, const Number* x, bool, Index, Index nele, Index* iRow, Index* jCol,
@@ -94,6 +107,7 @@ class Adapter final : public Ipopt::TNLP {
       }
     } else {
       nlp_.jacobianValues(x, values);
+      if (!allFinite(values, nele)) return failed();
     }
     return true;
   }
@@ -117,6 +131,11 @@ class Adapter final : public Ipopt::TNLP {
                              const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     const double el = clock_.seconds();
     res_.log.push_back({iter, obj, inf_pr, inf_du, mu, el});
+    // the accepted iterate is the last trial point evaluated (finite: Ipopt accepts no other)
+    if (!finite_x_.empty()) {
+      res_.last_finite_z = finite_x_;
+      res_.last_finite_iteration = static_cast<int>(iter);
+    }
     if (opt_.progress && sink_) {
       char buf[160];
       std::snprintf(buf, sizeof buf, "  iter %4d  objective % .8e  infeasibility %.2e  dual %.2e  %7.2f s",
@@ -129,7 +148,21 @@ class Adapter final : public Ipopt::TNLP {
     }
     if (opt_.max_wall_time > 0.0 && el > opt_.max_wall_time) {
       wall_ = true;
+      res_.stop_reason = "wall time " + std::to_string(el) + " s exceeds solver.max_wall_time";
       return false;
+    }
+    if (opt_.max_memory_mb > 0.0) {
+      const double mb = peakResidentMegabytes();
+      if (mb > opt_.max_memory_mb) {
+        memory_ = true;
+        char buf[200];
+        std::snprintf(buf, sizeof buf,
+                      "peak resident memory %.1f MB exceeds solver.max_memory_mb = %.1f MB "
+                      "(stopped after iteration %d)",
+                      mb, opt_.max_memory_mb, static_cast<int>(iter));
+        res_.stop_reason = buf;
+        return false;
+      }
     }
     return true;
   }
@@ -143,10 +176,24 @@ class Adapter final : public Ipopt::TNLP {
   }
 
   double eval_s_ = 0.0;
-  bool interrupted_ = false, wall_ = false;
+  bool interrupted_ = false, wall_ = false, memory_ = false;
   Stopwatch clock_;
 
  private:
+  static bool allFinite(const Number* v, Index k) {
+    for (Index i = 0; i < k; ++i)
+      if (!std::isfinite(v[i])) return false;
+    return true;
+  }
+  bool failed() {
+    ++res_.nonfinite_evaluations;
+    return false;
+  }
+  /// x is fully evaluated (objective and constraints finite at the same point)
+  void noteFinite(Index n, const Number* x) {
+    if (f_x_.size() == static_cast<size_t>(n) && g_x_ == f_x_) finite_x_.assign(x, x + n);
+  }
+  std::vector<double> f_x_, g_x_, finite_x_;
   Nlp& nlp_;
   const IpoptOptions& opt_;
   NlpResult& res_;
@@ -238,7 +285,9 @@ NlpResult IpoptSolver::solve(Nlp& nlp) const {
     case Ipopt::Solved_To_Acceptable_Level: res.status = SolveStatus::Acceptable; break;
     case Ipopt::Maximum_Iterations_Exceeded: res.status = SolveStatus::MaxIterations; break;
     case Ipopt::User_Requested_Stop:
-      res.status = ad->wall_ ? SolveStatus::WallTime : SolveStatus::Interrupted;
+      res.status = ad->wall_     ? SolveStatus::WallTime
+                   : ad->memory_ ? SolveStatus::MemoryLimit
+                                 : SolveStatus::Interrupted;
       break;
     case Ipopt::Infeasible_Problem_Detected: res.status = SolveStatus::Infeasible; break;
     default: res.status = SolveStatus::Failed; break;

@@ -62,6 +62,9 @@ struct IpoptOptions {
   int print_level = 0;
   bool progress = true;       ///< dynopt's one-line-per-iteration progress
   double max_wall_time = 0.0;  ///< s; 0 = none (implemented in the callback)
+  /// MB (10^6 bytes) of peak resident memory (getrusage ru_maxrss) after which the solve stops
+  /// at the end of the current iteration; 0 = none (checked in the callback)
+  double max_memory_mb = 0.0;
   /// Any other Ipopt option, passed through in the order written (values as written: integers,
   /// reals or strings).
   NamedList<std::string> extra;
@@ -96,14 +99,30 @@ struct IpoptOptions {
     v("progress", progress, "-", "one progress line per iteration on stderr");
     v("max_wall_time", max_wall_time, "s", "stop after this wall time (0 = no limit)",
       {.min = 0.0});
+    v("max_memory_mb", max_memory_mb, "MB",
+      "stop after the iteration at which the process's peak resident memory exceeds this many "
+      "megabytes (10^6 bytes; status memory_limit, results written; 0 = no limit)",
+      {.min = 0.0});
     v("ipopt", extra, "-",
       "further Ipopt options, passed through unchanged (linear_solver: mumps only)");
   }
   bool operator==(const IpoptOptions&) const = default;
 };
 
-enum class SolveStatus { Converged, Acceptable, MaxIterations, Interrupted, WallTime, Infeasible, Failed };
+enum class SolveStatus {
+  Converged,
+  Acceptable,
+  MaxIterations,
+  Interrupted,
+  WallTime,
+  MemoryLimit,
+  Infeasible,
+  Failed
+};
 const char* toString(SolveStatus s);
+
+/// Peak resident memory of this process so far, MB (10^6 bytes; getrusage ru_maxrss).
+double peakResidentMegabytes();
 
 struct IterationRecord {
   int iter;
@@ -121,6 +140,14 @@ struct NlpResult {
   int iterations = 0;
   double wall_seconds = 0.0;
   double nlp_eval_seconds = 0.0;      ///< time inside the NLP callbacks
+  std::string stop_reason;            ///< why dynopt stopped Ipopt early ("" otherwise)
+  /// NLP evaluations (objective, gradient, constraints, Jacobian) that returned NaN or Inf;
+  /// Ipopt cuts the step back on a failed trial point and stops when it cannot.
+  long nonfinite_evaluations = 0;
+  /// The last accepted iterate at which the objective and constraints were finite (solver
+  /// variables; empty when there was none) and its iteration number.
+  std::vector<double> last_finite_z;
+  int last_finite_iteration = -1;
   std::vector<IterationRecord> log;
   bool converged() const {
     return status == SolveStatus::Converged || status == SolveStatus::Acceptable;

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "engine/config/config_node.hpp"
@@ -337,19 +338,43 @@ std::string Study::guessViolations(int top) {
   return os.str();
 }
 
-DerivativeReport Study::checkDerivatives() {
+DerivativeReport Study::checkDerivatives(const DerivativeCheckOptions& opt) {
   Nlp& nlp = transcription_->nlp();
   std::vector<double> z(nlp.numVariables());
   nlp.startPoint(z.data());
   Stopwatch sw;
-  DerivativeReport r = checkNlp(nlp, z);
+  DerivativeReport r = checkNlp(nlp, z, opt);
+  const std::string sampled =
+      r.columns < r.total_columns ? ", " + std::to_string(r.columns) + " of " +
+                                        std::to_string(r.total_columns) + " columns"
+                                  : "";
   log("derivative check at the start point: max relative error " + fmt("%.3e", r.max_error) +
-      " over " + std::to_string(r.checked) + " entries, " + std::to_string(r.missing) +
+      " over " + std::to_string(r.checked) + " entries" + sampled + " (" +
+      std::to_string(r.refined) + " re-checked by the Richardson step sweep), " +
+      std::to_string(r.missing) +
       " undeclared non-zeros" + (r.worst.empty() ? "" : "; worst " + r.worst) + " (" +
-      fmt("%.2f", sw.seconds()) + " s)" + (r.ok(1e-6) ? "" : "  ** exceeds 1e-6 **"));
+      fmt("%.2f", sw.seconds()) + " s)" +
+      (r.ok(1e-6) ? "" : "  ** exceeds 1e-6: " + r.verdict(1e-6) + " **"));
+  for (const auto& [e, what] : r.largest_central_errors)
+    log("  re-checked: " + what);
   derivative_report_ = r;
   return r;
 }
+
+namespace {
+/// Objective, constraints and the point itself finite at z.
+bool finiteAt(Nlp& nlp, const std::vector<double>& z) {
+  if (static_cast<int>(z.size()) != nlp.numVariables()) return false;
+  for (double v : z)
+    if (!std::isfinite(v)) return false;
+  if (!std::isfinite(nlp.objective(z.data()))) return false;
+  std::vector<double> g(nlp.numConstraints());
+  if (!g.empty()) nlp.constraints(z.data(), g.data());
+  for (double v : g)
+    if (!std::isfinite(v)) return false;
+  return true;
+}
+}  // namespace
 
 Solution Study::solve() {
   Nlp& nlp = transcription_->nlp();
@@ -359,10 +384,39 @@ Solution Study::solve() {
   log("dynopt: solving '" + task_.config.name + "': " + std::to_string(sz.variables) +
       " variables, " + std::to_string(sz.constraints) + " constraints, " +
       task_.config.transcription.type + ", hessian " + std::string(enumName(ipopt_.hessian)));
-  const NlpResult r = located(task_.marks, "solver", [&] { return solver.solve(nlp); });
+  NlpResult r = located(task_.marks, "solver", [&] { return solver.solve(nlp); });
 
   Solution s;
   s.name = task_.config.name;
+  // The plant (or the integrator) returned NaN or Inf somewhere: Ipopt cut those trial steps
+  // back; if it still ended on a point without finite values, the results are the last
+  // accepted iterate with finite objective and constraints (or the start point), flagged.
+  s.nonfinite_evaluations = r.nonfinite_evaluations;
+  if (r.nonfinite_evaluations > 0 || !finiteAt(nlp, r.z)) {
+    const std::string where = transcription_->lastEvaluationFailure();
+    std::string why = std::to_string(r.nonfinite_evaluations) +
+                      " NLP evaluations returned NaN or Inf" +
+                      (where.empty() ? "" : " (last failure: " + where + ")");
+    if (!finiteAt(nlp, r.z)) {
+      if (!r.last_finite_z.empty() && finiteAt(nlp, r.last_finite_z)) {
+        r.z = r.last_finite_z;
+        s.iterate = "last_finite";
+        why += "; the results are the last iterate with finite values (iteration " +
+               std::to_string(r.last_finite_iteration) + ")";
+      } else {
+        r.z.assign(nlp.numVariables(), 0.0);
+        nlp.startPoint(r.z.data());
+        s.iterate = "start_point";
+        why += "; no iterate had finite values: the results are the start point";
+      }
+      if (r.converged()) r.status = SolveStatus::Failed;
+    }
+    if (!r.converged()) {
+      r.stop_reason = r.stop_reason.empty() ? why : r.stop_reason + "; " + why;
+    } else {
+      log("dynopt: " + why + " (trial points only; Ipopt stepped back)");
+    }
+  }
   s.status = toString(r.status);
   s.converged = r.converged();
   s.ipopt_status = r.ipopt_status;
@@ -375,6 +429,9 @@ Solution Study::solve() {
   s.solve_seconds = r.wall_seconds;
   s.eval_seconds = r.nlp_eval_seconds;
   s.setup_seconds = setup_seconds_;
+  s.peak_rss_mb = peakResidentMegabytes();
+  s.stop_reason = r.stop_reason;
+  if (!r.stop_reason.empty()) log("dynopt: stopped: " + r.stop_reason);
   s.final_time = transcription_->finalTime(r.z.data());
   s.size = sz;
   s.plant = task_.config.plant.type;
@@ -402,6 +459,17 @@ RunOutcome runTask(const LoadedTask& task, const RegistrySet& reg, const RunOpti
     throw ConfigError(locatedMessage(task.marks.key("output.dir"), "output.dir", e.what()));
   }
   Study study(task, reg, opt.log);
+  // claim the folder before the solve (a second run into it fails now, not after solving), and
+  // check it again under the claim: a run that held it before may have written it meanwhile
+  std::optional<ResultFolderLock> lock;
+  try {
+    lock.emplace(dir);
+    checkResultFolder(dir, opt.force);
+  } catch (const ConfigError&) {
+    throw;
+  } catch (const InputError& e) {
+    throw ConfigError(locatedMessage(task.marks.key("output.dir"), "output.dir", e.what()));
+  }
   if (opt.check_derivatives) study.checkDerivatives();
   RunOutcome out;
   out.solution = study.solve();

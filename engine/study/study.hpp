@@ -50,8 +50,9 @@ class Study {
   /// scaled by their state's scale), `top` of each, as report lines for `dynopt check`.
   std::string guessViolations(int top = 5);
 
-  /// Compares the NLP's derivatives with central finite differences at the start point.
-  DerivativeReport checkDerivatives();
+  /// Compares the NLP's derivatives with finite differences at the start point (central
+  /// differences, then a Richardson step sweep on failing columns: derivative_check.hpp).
+  DerivativeReport checkDerivatives(const DerivativeCheckOptions& opt = {});
 
   /// Solves from the initial guess; honours `stopRequested()` (status "interrupted").
   Solution solve();

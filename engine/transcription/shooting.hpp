@@ -163,6 +163,7 @@ class ShootingTranscription final : public Transcription {
   std::vector<std::pair<std::string, double>> counters() const override;
   /// Message of the last failed integration inside an NLP evaluation ("" if none failed).
   const std::string& lastFailure() const;
+  std::string lastEvaluationFailure() const override { return lastFailure(); }
 
  private:
   class Impl;

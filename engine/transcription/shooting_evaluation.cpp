@@ -3,6 +3,7 @@
 /// sites and the endpoints, the integration of every interval with sensitivities (threads),
 /// constraints, Jacobian and objective into the cache.
 #include <algorithm>
+#include <cstdio>
 #include <exception>
 #include <string>
 #include <thread>
@@ -12,6 +13,14 @@
 namespace dynopt {
 
 using namespace shooting_detail;
+
+namespace {
+std::string fmtTime(double t) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", t);
+  return b;
+}
+}  // namespace
 
 // ============================================================================================
 // inputs
@@ -171,7 +180,15 @@ void ShootingTranscription::Impl::compute() {
     rq.output_tau = out_tau_[k];
     rq.sensitivities = true;
     rq.duration_sensitivity = vars_.tf >= 0;
-    res_[k] = integ.integrate(rq, ctrl_);
+    try {
+      res_[k] = integ.integrate(rq, ctrl_);
+    } catch (const CvodesError& e) {  // say where: interval and its time span
+      const double ta = t0_ + rq.tau_a * T, tb = t0_ + rq.tau_b * T;
+      throw CvodesError(e.flag(), "integrating shooting interval " + std::to_string(k + 1) +
+                                      " of " + std::to_string(K_) + " (t = " + fmtTime(ta) +
+                                      " .. " + fmtTime(tb) + " s)",
+                        e.what());
+    }
     DYNOPT_ASSERT(res_[k].numTheta() == static_cast<int>(theta_[k].size()),
                   "shooting: sensitivity layout mismatch");
   };

@@ -31,6 +31,9 @@ class Transcription {
   virtual double finalTime(const double* z) const = 0;
   /// Work counters of the transcription for the run summary (e.g. CVODES steps), name -> value.
   virtual std::vector<std::pair<std::string, double>> counters() const { return {}; }
+  /// Why the last failed NLP evaluation failed, when the transcription knows (e.g. the
+  /// integrator's message with the shooting interval and time); "" otherwise.
+  virtual std::string lastEvaluationFailure() const { return ""; }
 };
 
 }  // namespace dynopt
