@@ -3,7 +3,7 @@
 # forward-integrated by CVODES (multiple shooting over the 16 node segments, with
 # sensitivities); the goal, start state and constraints of squat_jump_planar.yaml, with
 # forward dynamics (shooting integrates the model itself; the implicit formulation is a
-# collocation device). Started from a collocation solution of squat_jump_planar.yaml:
+# collocation device). Best started from a collocation solution of squat_jump_planar.yaml:
 #   dynopt run configs/jump/squat_jump_planar.yaml -o results/jump_planar
 #   dynopt run configs/jump/squat_jump_planar_shooting.yaml \
 #       --set problem.guess.result=results/jump_planar -o results/jump_planar_shooting
@@ -26,7 +26,8 @@ problem:
   tied_controls:
     - {from: "e/*_r", to: "e/*_l"}
   guess:
-    result: ../../results/jump_planar   # a solved squat_jump_planar.yaml (see above)
+    # the forward-simulated push; better: a collocation solution (--set, see above)
+    file: squat_jump_planar_guess.sto
     values: {"tau/lumbar_extension": 0.53}
   costs:
     - {name: apex_height, type: endpoint_value, variable: com/apex_height, at: final,
