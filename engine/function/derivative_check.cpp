@@ -61,7 +61,7 @@ void central(const ColumnFn& F, std::vector<double>& w, int j, double h, std::ve
 /// Pass 2: Richardson-extrapolated central differences over a step sweep; per output the most
 /// stable estimate and its uncertainty (see the header).
 Estimate sweep(const ColumnFn& F, std::vector<double>& w, int j, int m) {
-  static constexpr double kSteps[] = {1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8};
+  static constexpr double kSteps[] = {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8};
   constexpr int K = sizeof kSteps / sizeof kSteps[0];
   const double scale = std::max(1.0, std::abs(w[j]));
   std::vector<std::vector<double>> R(K, std::vector<double>(m));

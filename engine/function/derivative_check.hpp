@@ -11,7 +11,7 @@
 ///  1. central difference D(h) = (y(w + h e_j) - y(w - h e_j)) / 2h with h = step * max(1,|w_j|)
 ///     for every column (cheap: two evaluations);
 ///  2. the columns with an entry whose pass-1 error exceeds sweep_above * tol (1e-8 by default;
-///     or an undeclared entry above it) are re-checked by a step sweep: for s in {1e-2, 1e-3,
+///     or an undeclared entry above it) are re-checked by a step sweep: for s in {1e-3, 1e-4,
 ///     ..., 1e-8} (times max(1, |w_j|)) the Richardson-extrapolated central difference
 ///     R(s) = (4 D(s/2) - D(s)) / 3 (truncation error O(s^4) instead of O(s^2)); the step is
 ///     chosen where R is most stable, u(s_k) = max(|R(s_k) - R(s_{k-1})|, |R(s_k) - R(s_{k+1})|)
