@@ -3,10 +3,10 @@
 # fullbody_23dof_54mus.yaml: 10 segments, 23 dof, 54 muscles with elastic tendons, 5 contact
 # spheres under each foot), arms crossed (the model has no arms; their mass is in the torso).
 #
-# The body starts at rest in a static squat (squat_start.yaml) and finds the excitations that
-# send its centre of mass (COM) as high as possible: the cost is -com/apex_height at tf, the
-# COM height plus the ballistic rise max(v_y, 0)^2 / (2 g) it reaches after lift-off. The push
-# ends at lift-off: every contact sphere at least 0.5 mm above the ground at tf (the vertical
+# The body starts at rest in a static squat (fragments/squat_start.yaml) and finds the
+# excitations that send its centre of mass (COM) as high as possible: the cost is
+# -com/apex_height at tf, the COM height plus the ballistic rise max(v_y, 0)^2 / (2 g) it
+# reaches after lift-off. The push ends at lift-off: every contact sphere at least 0.5 mm above the ground at tf (the vertical
 # ground force there is ~0), while the toes stay pressed into the ground at every earlier mesh
 # point (no flight phase, no "hovering", inside the push). Left and right excitations are
 # identical (tied_controls: 27 free excitation histories), excitations in [0.01, 1], no
@@ -17,19 +17,20 @@
 #   dynopt run configs/jump/squat_jump.yaml -o results/jump
 #   dynopt jump metrics results/jump     (also run automatically after a solve)
 #
-# Start state (squat_start.yaml), from the squat of the DynamicJumper model's
+# Start state (fragments/squat_start.yaml), from the squat of the DynamicJumper model's
 # OptimalJump_IntialStates.sto (pelvis height 0.709 m, pelvis tilt -0.435 rad, hip flexion
 # 76 deg, adduction -6 deg, rotation 3 deg, knee -80 deg, ankle 31.5 deg, subtalar 14 deg,
 # lumbar -10 deg), with the pelvis, hip rotations, subtalar and toe joints free to find the
 # static equilibrium of minimal activation on both feet (max activation 0.36):
-#   dynopt model equilibrium ../models/fullbody_23dof_54mus.yaml --q pelvis_ty=0.709 \
-#     --q pelvis_tilt=-0.435 --q hip_flexion_r=1.3265 --q hip_flexion_l=1.3265 \
+#   (cd fragments && dynopt model equilibrium ../../models/fullbody_23dof_54mus.yaml \
+#     --q pelvis_ty=0.709 --q pelvis_tilt=-0.435 --q hip_flexion_r=1.3265 \
+#     --q hip_flexion_l=1.3265 \
 #     --q hip_adduction_r=-0.1047 --q hip_adduction_l=-0.1047 --q hip_rotation_r=0.0524 \
 #     --q hip_rotation_l=0.0524 --q knee_angle_r=-1.3963 --q knee_angle_l=-1.3963 \
 #     --q ankle_angle_r=0.5498 --q ankle_angle_l=0.5498 --q subtalar_angle_r=0.2487 \
 #     --q subtalar_angle_l=0.2487 --q lumbar_extension=-0.1745 --start-activation 0.05 \
 #     --free 'pelvis_t?' --free pelvis_tilt --free 'mtp*' --free 'subtalar*' \
-#     --free 'hip_rotation*' --free-weight 1 -o squat_start.yaml
+#     --free 'hip_rotation*' --free-weight 1 -o squat_start.yaml)
 # Guess (squat_jump_guess.sto): a forward simulation, not an optimisation, of the extensors
 # ramped to full excitation from the start state until lift-off:
 #   dynopt jump guess squat_jump.yaml --step 0.0025 -o squat_jump_guess.sto
@@ -43,7 +44,7 @@ plant:
   implicit_multibody: true
   acceleration_bound: 3000.0
 problem:
-  include: squat_start.yaml
+  include: fragments/squat_start.yaml
   time: {initial: 0.0, final: [0.1, 1.0]}
   bounds:
     # rad, inside the path-fitting ranges (configs/models/README.md)

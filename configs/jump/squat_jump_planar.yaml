@@ -3,7 +3,7 @@
 # 18-muscle sagittal model (configs/models/planar_10dof_18mus.yaml), for the tests and as a
 # continuation start.
 #
-# The body starts at rest in a static squat (squat_start_planar.yaml) and finds the
+# The body starts at rest in a static squat (fragments/squat_start_planar.yaml) and finds the
 # excitations that send its centre of mass (COM) as high as possible: the cost is
 # -com/apex_height at tf, the COM height plus the ballistic rise max(v_y, 0)^2 / (2 g) it will
 # reach after lift-off. The push ends at lift-off: every contact sphere at least 0.5 mm above
@@ -16,14 +16,15 @@
 #   dynopt run configs/jump/squat_jump_planar.yaml -o results/jump_planar
 #   dynopt jump metrics results/jump_planar      (also run automatically after a solve)
 #
-# Start state (squat_start_planar.yaml), from the squat of the DynamicJumper model's
+# Start state (fragments/squat_start_planar.yaml), from the squat of the DynamicJumper model's
 # OptimalJump_IntialStates.sto (pelvis height 0.709 m, pelvis tilt -0.435 rad, hip flexion
 # 76 deg, knee -80 deg, lumbar -10 deg) with the ankles free to find flat feet:
-#   dynopt model equilibrium ../models/planar_10dof_18mus.yaml --q pelvis_ty=0.709 \
-#     --q pelvis_tilt=-0.435 --q hip_flexion_r=1.3265 --q hip_flexion_l=1.3265 \
+#   (cd fragments && dynopt model equilibrium ../../models/planar_10dof_18mus.yaml \
+#     --q pelvis_ty=0.709 --q pelvis_tilt=-0.435 --q hip_flexion_r=1.3265 \
+#     --q hip_flexion_l=1.3265 \
 #     --q knee_angle_r=-1.3963 --q knee_angle_l=-1.3963 --q ankle_angle_r=0.5 \
 #     --q ankle_angle_l=0.5 --q lumbar_extension=-0.1745 --start-activation 0.05 \
-#     --reserve lumbar_extension --free 'pelvis_t?' --free 'ankle*' -o squat_start_planar.yaml
+#     --reserve lumbar_extension --free 'pelvis_t?' --free 'ankle*' -o squat_start_planar.yaml)
 # Guess (squat_jump_planar_guess.sto): a forward simulation, not an optimisation, of the
 # extensors ramped to full excitation from the start state until lift-off:
 #   dynopt jump guess squat_jump_planar.yaml --step 0.0025 -o squat_jump_planar_guess.sto
@@ -40,7 +41,7 @@ plant:
   implicit_multibody: true
   acceleration_bound: 3000.0
 problem:
-  include: squat_start_planar.yaml
+  include: fragments/squat_start_planar.yaml
   time: {initial: 0.0, final: [0.1, 1.0]}
   bounds:
     "q/knee_angle_*": [-2.0, 0.15]   # rad: no hyperextension beyond 8.6 deg

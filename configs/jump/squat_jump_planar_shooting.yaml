@@ -16,7 +16,7 @@ plant:
   reserve_bound: 2.0
   min_excitation: 0.01
 problem:
-  include: squat_start_planar.yaml
+  include: fragments/squat_start_planar.yaml
   time: {initial: 0.0, final: [0.1, 1.0]}
   bounds:
     "q/knee_angle_*": [-2.0, 0.15]   # rad: no hyperextension beyond 8.6 deg

@@ -146,7 +146,12 @@ ResultFolderLock::ResultFolderLock(const fs::path& dir_in) {
     if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
       const int err = errno;
       char pid[32] = {0};
-      const ssize_t k = ::pread(fd, pid, sizeof pid - 1, 0);
+      // the holder writes its pid just after taking the lock: give it a moment (<= 100 ms)
+      ssize_t k = ::pread(fd, pid, sizeof pid - 1, 0);
+      for (int wait = 0; k <= 0 && wait < 20; ++wait) {
+        ::usleep(5000);
+        k = ::pread(fd, pid, sizeof pid - 1, 0);
+      }
       ::close(fd);
       if (err == EWOULDBLOCK)
         throw InputError(dir.string() + ": another dynopt run (pid " +

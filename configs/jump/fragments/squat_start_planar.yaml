@@ -1,5 +1,5 @@
 # Static start state of planar_10dof_18mus.yaml, written by
-#   dynopt model equilibrium ../models/planar_10dof_18mus.yaml --q pelvis_ty=0.709 --q pelvis_tilt=-0.435 --q hip_flexion_r=1.3265 --q hip_flexion_l=1.3265 --q knee_angle_r=-1.3963 --q knee_angle_l=-1.3963 --q ankle_angle_r=0.5 --q ankle_angle_l=0.5 --q lumbar_extension=-0.1745 --start-activation 0.05 --reserve lumbar_extension --free pelvis_t? --free ankle* -o squat_start_planar.yaml
+#   dynopt model equilibrium ../../models/planar_10dof_18mus.yaml --q pelvis_ty=0.709 --q pelvis_tilt=-0.435 --q hip_flexion_r=1.3265 --q hip_flexion_l=1.3265 --q knee_angle_r=-1.3963 --q knee_angle_l=-1.3963 --q ankle_angle_r=0.5 --q ankle_angle_l=0.5 --q lumbar_extension=-0.1745 --start-activation 0.05 --reserve lumbar_extension --free pelvis_t? --free ankle* -o squat_start_planar.yaml
 # converged in 21 iterations: vertical ground force 737.11292459 N (body weight 737.11292459 N), centre of mass height 0.791431021406 m, largest activation 0.427753380979, max |M0 qdd| 7.85238368957e-11 N m or N, max |dF~T/dt| 5.0282834961e-05 1/s.
 # Pose held exactly: pelvis_tilt hip_flexion_r knee_angle_r hip_flexion_l knee_angle_l lumbar_extension; free: pelvis_tx pelvis_ty ankle_angle_r ankle_angle_l
 # Largest pose change from the requested pose: 0 (pelvis_tilt).
