@@ -3,16 +3,15 @@
 # fullbody_23dof_54mus.yaml: 10 segments, 23 dof, 54 muscles with elastic tendons, 5 contact
 # spheres under each foot), arms crossed (the model has no arms; their mass is in the torso).
 #
-# The body starts at rest in a static squat (fragments/squat_start.yaml) and finds the
-# excitations that send its centre of mass (COM) as high as possible: the cost is
-# -com/apex_height at tf, the COM height plus the ballistic rise max(v_y, 0)^2 / (2 g) it
-# reaches after lift-off. The push ends at lift-off: every contact sphere at least 0.5 mm above the ground at tf (the vertical
-# ground force there is ~0), while the toes stay pressed into the ground at every earlier mesh
-# point (no flight phase, no "hovering", inside the push). Left and right excitations are
-# identical (tied_controls: 27 free excitation histories), excitations in [0.01, 1], no
-# kinematic constraints besides the joint ranges of the path fits, no reserve actuators. A
-# small excitation effort (weight 1e-3) regularises the solution and is reported separately
-# in summary.json (cost_terms).
+# The body starts at rest in a static squat (fragments/squat_start.yaml) and finds the excitations
+# that send its centre of mass (COM) as high as possible: the cost is -com/apex_height at tf, the
+# COM height plus the ballistic rise max(v_y, 0)^2 / (2 g) it reaches after lift-off. The push ends
+# at lift-off: every contact sphere at least 0.5 mm above the ground at tf (the vertical ground
+# force there is ~0), while the toes stay pressed into the ground at every earlier mesh point (no
+# flight phase, no "hovering", inside the push). Left and right excitations are identical
+# (tied_controls: 27 free excitation histories), excitations in [0.01, 1], no kinematic constraints
+# besides the joint ranges of the path fits, no reserve actuators. A small excitation effort (weight
+# 1e-3) regularises the solution and is reported separately in summary.json (cost_terms).
 #
 #   dynopt run configs/jump/squat_jump.yaml -o results/jump
 #   dynopt jump metrics results/jump     (also run automatically after a solve)
