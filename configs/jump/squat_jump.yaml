@@ -10,7 +10,8 @@
 # force there is ~0), while the toes stay pressed into the ground at every earlier mesh point (no
 # flight phase, no "hovering", inside the push). Left and right excitations are identical
 # (tied_controls: 27 free excitation histories), excitations in [0.01, 1], no kinematic constraints
-# besides the joint ranges of the path fits, no reserve actuators. A small excitation effort (weight
+# besides the joint ranges of the path fits and the squat jump's "no countermovement" (COM vertical
+# velocity >= 0, below), no reserve actuators. A small excitation effort (weight
 # 1e-3) regularises the solution and is reported separately in summary.json (cost_terms).
 #
 #   dynopt run configs/jump/squat_jump.yaml -o results/jump
