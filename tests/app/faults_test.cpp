@@ -138,9 +138,10 @@ TEST(Faults, TwoRunsIntoTheSameFolderOneWinsTheOtherFailsAtOnce) {
                                          "solver.max_iterations=40", "--set",
                                          "output.report=false"};
   const pid_t a = start(box.path, args, "a");
-  // wait until A holds the folder, then freeze it there
+  // wait until A holds the folder (its pid is in the lock file), then freeze it there
   const auto t0 = std::chrono::steady_clock::now();
-  while (!fs::exists(box.path / ".out.lock")) {
+  std::error_code ec;
+  while (!fs::exists(box.path / ".out.lock") || fs::file_size(box.path / ".out.lock", ec) == 0) {
     int st = 0;
     ASSERT_EQ(waitpid(a, &st, WNOHANG), 0) << "A ended early: " << slurp(box.path / "a.err");
     ASSERT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(60));
