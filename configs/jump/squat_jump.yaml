@@ -31,9 +31,15 @@
 #     --q subtalar_angle_l=0.2487 --q lumbar_extension=-0.1745 --start-activation 0.05 \
 #     --free 'pelvis_t?' --free pelvis_tilt --free 'mtp*' --free 'subtalar*' \
 #     --free 'hip_rotation*' --free-weight 1 -o squat_start.yaml)
-# Guess (squat_jump_guess.sto): a forward simulation, not an optimisation, of the extensors
-# ramped to full excitation from the start state until lift-off:
-#   dynopt jump guess squat_jump.yaml --step 0.0025 -o squat_jump_guess.sto
+# Guess (squat_jump_guess.sto): dynopt's own solution of this task, made by this pipeline (no
+# data, nothing from outside):
+#   1. a forward simulation (not an optimisation) of the extensors ramped to full excitation
+#      from the start state until lift-off:
+#        dynopt jump guess squat_jump.yaml --step 0.0025 -o rollout.sto
+#   2. the task solved from it (converged in 932 iterations, 860 s on the 2-core machine
+#      shared with other jobs):
+#        dynopt run squat_jump.yaml --set problem.guess.file=rollout.sto -o R
+#   3. cp R/solution.sto squat_jump_guess.sto
 name: squat_jump
 plant:
   type: musculoskeletal
@@ -81,8 +87,8 @@ problem:
        at_final: false}
     # no contact sphere deeper than 3 mm in the ground (~780 N per sphere): the collocation
     # mesh cannot follow the contact springs' ringing beyond that, and without the bound the
-    # optimiser gains height from the discretisation (measured: re-simulated apex 6.0 cm
-    # below the solution's at 100 intervals without it, 3.9 cm with it)
+    # optimiser gains height from the discretisation (measured on the planar task: re-simulated
+    # apex 6.0 cm below the solution's at 100 intervals without it, 3.9 cm with it)
     - {name: penetration, type: bounds, variable: "contact_clearance/*", lower: -0.003}
   endpoint_constraints:
     # lift-off at tf: every contact sphere of both feet at least 0.5 mm above the ground
@@ -98,7 +104,8 @@ problem:
     - {type: endpoint_value, variable: contact_clearance/l_toe, lower: 0.0005}
 transcription:
   type: trapezoidal
-  intervals: 100
+  # 50 intervals: with 100 (20 605 variables) 615 L-BFGS iterations did not converge
+  intervals: 50
 solver:
   type: ipopt
   hessian: limited_memory
