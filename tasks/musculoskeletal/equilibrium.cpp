@@ -10,6 +10,7 @@
 #include "engine/core/error.hpp"
 #include "engine/core/names.hpp"
 #include "bodies/skeleton/skeleton_algorithms.hpp"
+#include "engine/io/atomic_file.hpp"
 #include "engine/io/table_io.hpp"
 #include "tasks/musculoskeletal/static_equilibrium.hpp"
 
@@ -281,14 +282,12 @@ int equilibriumMain(const std::vector<std::string>& args) {
   for (int i = 0; i < pl.nx; ++i) os << "  " << sn[i] << ": " << formatValue(r.x[i]) << "\n";
   if (out_file.empty()) {
     std::cout << os.str();
+  } else if (r.converged) {
+    writeFileAtomically(out_file, os.str());
   } else {
-    const std::filesystem::path tmp = out_file + ".tmp";
-    {
-      std::ofstream f(tmp);
-      f << os.str();
-      if (!f) throw InputError("equilibrium: cannot write '" + tmp.string() + "'");
-    }
-    std::filesystem::rename(tmp, out_file);
+    // a failed solve never replaces a file (an earlier good fragment stays as it was)
+    std::cerr << "equilibrium: nothing written to '" << out_file
+              << "' (no equilibrium found; without -o the closest point is printed)\n";
   }
   std::cerr << "equilibrium: " << (r.converged ? "converged" : "not converged: " + r.status)
             << ", " << r.iterations << " iterations, ground force " << y[0] << " N of " << weight

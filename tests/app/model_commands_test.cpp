@@ -303,3 +303,21 @@ TEST(MusculoskeletalCli, EquilibriumRejectsBadInputAndKeepsFiles) {
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(slurp(t.path / "s.yaml"), "keep\n");
 }
+
+TEST(MusculoskeletalCli, EquilibriumThatFailsKeepsTheEarlierFragment) {
+  // every muscle at least 95 % active: no balance exists (the antagonists overpower the held
+  // pose; exit 3); an existing fragment is not replaced, even with --force
+  REQUIRE_MODEL(kPlanar);
+  TempDir t;
+  std::ofstream(t.path / "s.yaml") << "keep\n";
+  const CliResult r = runDynopt(
+      t.path, "model equilibrium '" + kPlanar.string() +
+                  "' --q pelvis_ty=0.709 --q pelvis_tilt=-0.435 --q hip_flexion_r=1.3265"
+                  " --q hip_flexion_l=1.3265 --q knee_angle_r=-1.3963 --q knee_angle_l=-1.3963"
+                  " --q ankle_angle_r=0.5 --q ankle_angle_l=0.5 --q lumbar_extension=-0.1745"
+                  " --free 'pelvis_t?' --reserve lumbar_extension --min-activation 0.95"
+                  " -o s.yaml --force");
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("nothing written"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(t.path / "s.yaml"), "keep\n");
+}
