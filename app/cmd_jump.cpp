@@ -11,6 +11,7 @@
 
 #include "app/commands.hpp"
 #include "app/register_all.hpp"
+#include "app/task_args.hpp"
 #include "engine/config/registry.hpp"
 #include "engine/core/error.hpp"
 #include "engine/core/names.hpp"
@@ -87,15 +88,8 @@ constexpr const char* kGuessUsage =
 double number(const Args& a, size_t& i) {
   if (i + 1 >= a.size()) throw InputError("jump guess: " + a[i] + " needs a value");
   const std::string& s = a[++i];
-  size_t pos = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(s, &pos);
-  } catch (const std::exception&) {
-    pos = 0;
-  }
-  if (pos != s.size()) throw InputError("jump guess: " + a[i - 1] + ": not a number: '" + s + "'");
-  return v;
+  if (const auto v = parseFiniteNumber(s)) return *v;
+  throw InputError("jump guess: " + a[i - 1] + ": not a number: '" + s + "'");
 }
 
 int guessCommand(const Args& a) {
@@ -142,7 +136,7 @@ int guessCommand(const Args& a) {
   registerAll(reg);
   const LoadedTask task = loadTask(task_file, sets, reg);
   const tasks::JumpGuess g = tasks::makeJumpGuess(
-      task, reg, opt, [](const std::string& s) { std::cerr << s << "\n"; });
+      task, opt, [](const std::string& s) { std::cerr << s << "\n"; });
   if (!g.lifted_off) {
     std::cerr << "dynopt: jump guess: no lift-off within " << opt.max_duration
               << " s; nothing written\n";

@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "app/commands.hpp"
+#include "app/task_args.hpp"
 #include "engine/config/config_io.hpp"
 #include "engine/core/error.hpp"
 #include "engine/core/names.hpp"
@@ -52,16 +53,8 @@ std::string fmt(const char* f, double v) {
 }
 
 double number(const std::string& opt, const std::string& text) {
-  double v = 0.0;
-  size_t used = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || !std::isfinite(v))
-    throw InputError("option " + opt + ": '" + text + "' is not a number");
-  return v;
+  if (const auto v = parseFiniteNumber(text)) return *v;
+  throw InputError("option " + opt + ": '" + text + "' is not a number");
 }
 
 }  // namespace

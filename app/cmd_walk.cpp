@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "app/commands.hpp"
+#include "app/task_args.hpp"
 #include "app/register_all.hpp"
 #include "engine/config/registry.hpp"
 #include "engine/config/task_config.hpp"
@@ -23,12 +24,7 @@ namespace dynopt::app {
 namespace {
 
 double number(const std::string& opt, const std::string& v) {
-  try {
-    size_t used = 0;
-    const double d = std::stod(v, &used);
-    if (used == v.size()) return d;
-  } catch (const std::exception&) {
-  }
+  if (const auto d = parseFiniteNumber(v)) return *d;
   throw InputError("walk template: " + opt + " expects a number, got '" + v + "'");
 }
 

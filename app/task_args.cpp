@@ -1,6 +1,8 @@
 /// \file task_args.cpp
 #include "app/task_args.hpp"
 
+#include <cmath>
+
 #include "engine/core/error.hpp"
 #include "engine/core/names.hpp"
 
@@ -40,6 +42,18 @@ TaskArgs parseTaskArgs(const std::vector<std::string>& a, bool allow_run_options
   }
   if (!t.help && t.file.empty()) throw InputError("missing the task file (TASK.yaml)");
   return t;
+}
+
+std::optional<double> parseFiniteNumber(const std::string& text) {
+  size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (used != text.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
 }
 
 }  // namespace dynopt::app

@@ -1,6 +1,8 @@
 #pragma once
 /// \file task_args.hpp
-/// The options shared by `dynopt run` and `dynopt check` (task_args.cpp).
+/// The options shared by `dynopt run` and `dynopt check`, and the number parsing of the other
+/// commands' options (task_args.cpp).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,5 +20,8 @@ struct TaskArgs {
 /// Parses the options of run (`allow_run_options`: also -o/--output and --force) or check.
 /// \throws InputError on misuse (unknown option with a suggestion, a missing value or file)
 TaskArgs parseTaskArgs(const std::vector<std::string>& args, bool allow_run_options);
+
+/// The whole of `text` read as a finite number, or nullopt (each command words its own error).
+std::optional<double> parseFiniteNumber(const std::string& text);
 
 }  // namespace dynopt::app

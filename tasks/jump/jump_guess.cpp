@@ -56,10 +56,8 @@ const T* lastMatch(const NamedList<T>& list, const std::string& name) {
 
 }  // namespace
 
-JumpGuess makeJumpGuess(const LoadedTask& task, const RegistrySet& reg,
-                        const JumpGuessOptions& opt,
+JumpGuess makeJumpGuess(const LoadedTask& task, const JumpGuessOptions& opt,
                         const std::function<void(const std::string&)>& log) {
-  (void)reg;
   const TaskConfig& c = task.config;
   const SourceMap& marks = task.marks;
   if (!(opt.ramp_s > 0.0 && opt.max_duration > opt.ramp_s && opt.output_step > 0.0))

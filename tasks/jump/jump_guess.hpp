@@ -49,8 +49,7 @@ struct JumpGuess {
 /// Rolls out the jump task's plant. \throws InputError (ConfigError at the task's keys) for a
 /// task whose plant is not musculoskeletal, has no contact_clearance outputs or leaves a start
 /// coordinate free; a rollout without lift-off returns lifted_off = false.
-JumpGuess makeJumpGuess(const LoadedTask& task, const RegistrySet& reg,
-                        const JumpGuessOptions& options,
+JumpGuess makeJumpGuess(const LoadedTask& task, const JumpGuessOptions& options,
                         const std::function<void(const std::string&)>& log);
 
 /// Writes the guess as an OpenSim .sto (atomically; header lines name the task and the

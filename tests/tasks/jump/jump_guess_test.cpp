@@ -29,7 +29,7 @@ struct Rollout {
     registerEngine(reg);
     tasks::registerMusculoskeletal(reg);
     task = loadTask(kPlanarJump, {}, reg);
-    guess = tasks::makeJumpGuess(task, reg, {}, [](const std::string&) {});
+    guess = tasks::makeJumpGuess(task, {}, [](const std::string&) {});
   }
   int column(const std::string& name) const {
     const auto& c = guess.table.columns;
