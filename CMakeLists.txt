@@ -44,7 +44,7 @@ set(DYNOPT_DEPS_engine_config dynopt_engine_ocp dynopt_engine_solver dynopt_engi
   PRIVATE yaml-cpp)
 set(DYNOPT_DEPS_engine_components dynopt_engine_config PRIVATE PkgConfig::IPOPT)
 set(DYNOPT_DEPS_engine_study dynopt_engine_config dynopt_engine_io)
-set(DYNOPT_DEPS_engine_sweep dynopt_engine_io PRIVATE yaml-cpp)
+set(DYNOPT_DEPS_engine_sweep dynopt_engine_io dynopt_engine_config)
 set(DYNOPT_DEPS_bodies_skeleton dynopt_engine_core)
 set(DYNOPT_DEPS_bodies_muscle dynopt_engine_core)
 set(DYNOPT_DEPS_bodies_paths dynopt_bodies_skeleton)

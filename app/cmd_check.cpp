@@ -72,7 +72,7 @@ int checkSweep(const TaskArgs& t) {
   const size_t na = cfg.axes.size();
   size_t points = 1;
   for (const auto& a : cfg.axes) points *= a.values.size();
-  std::cout << "sweep: " << t.file << "\n  task: " << cfg.task << "\n  points: " << points
+  std::cout << "sweep: " << t.file << "\n  task: " << cfg.task.path << "\n  points: " << points
             << " (" << na << " axes)\n";
   for (const auto& a : cfg.axes)
     std::cout << "  axis " << a.key << (a.reciprocal ? " (reciprocal)" : "") << ": "
@@ -88,7 +88,7 @@ int checkSweep(const TaskArgs& t) {
       index[a] = last ? static_cast<int>(cfg.axes[a].values.size()) - 1 : 0;
     }
     if (duplicate) continue;
-    const LoadedTask task = loadTask(cfg.task, pointOverrides(cfg, index), reg);
+    const LoadedTask task = loadTask(cfg.task.path, pointOverrides(cfg, index), reg);
     Study study(task, reg);  // builds plant, problem and transcription
     ++checked;
   }

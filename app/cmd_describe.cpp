@@ -9,6 +9,7 @@
 #include "engine/config/task_config.hpp"
 #include "engine/core/error.hpp"
 #include "engine/core/names.hpp"
+#include "engine/sweep/sweep.hpp"
 
 namespace dynopt::app {
 
@@ -18,7 +19,7 @@ const char* const kDescribeUsage =
     "usage: dynopt describe [NAME]\n"
     "\n"
     "Without NAME: the task file layout and every registered component with its fields (key,\n"
-    "type, unit, default, meaning). NAME may be 'task', a kind (plant, cost, path_constraint,\n"
+    "type, unit, default, meaning). NAME may be 'task', 'sweep' (the sweep file), a kind (plant, cost, path_constraint,\n"
     "endpoint_constraint, point_constraint, transcription, solver) or a type name (e.g.\n"
     "control_effort).\n";
 
@@ -69,13 +70,17 @@ int cmdDescribe(const Args& args) {
     }
     return kExitOk;
   }
+  if (name == "sweep") {
+    std::cout << "Sweep file layout " << header << renderSchema(schemaOf<SweepConfig>(), 2);
+    return kExitOk;
+  }
   if (const auto* r = reg.findKind(name)) {
     std::cout << r->kind() << " types " << header;
     describeRegistry(*r, reg);
     return kExitOk;
   }
   bool found = false;
-  std::vector<std::string> all = {"task"};
+  std::vector<std::string> all = {"task", "sweep"};
   for (const auto* r : reg.all()) {
     all.push_back(r->kind());
     for (const auto& t : r->types()) all.push_back(t);

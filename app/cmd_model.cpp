@@ -1,5 +1,6 @@
 /// \file cmd_model.cpp
-/// `dynopt model fit-paths MODEL.yaml...` (tasks/musculoskeletal/fit_paths.hpp).
+/// `dynopt model fit-paths MODEL.yaml...` (tasks/musculoskeletal/fit_paths.hpp) and the
+/// dispatch to `dynopt model equilibrium` (cmd_model_equilibrium.cpp).
 #include "app/commands.hpp"
 
 #include <cstdio>
@@ -7,7 +8,6 @@
 
 #include "engine/core/error.hpp"
 #include "engine/core/names.hpp"
-#include "tasks/musculoskeletal/equilibrium.hpp"
 #include "tasks/musculoskeletal/fit_paths.hpp"
 
 namespace dynopt::app {
@@ -28,7 +28,7 @@ int cmdModel(const Args& args) {
     return args.empty() ? 2 : 0;
   }
   if (args[0] == "equilibrium")
-    return tasks::equilibriumMain(std::vector<std::string>(args.begin() + 1, args.end()));
+    return cmdModelEquilibrium(Args(args.begin() + 1, args.end()));
   if (args[0] != "fit-paths")
     throw InputError("model: unknown subcommand '" + args[0] + "'" +
                      didYouMean(args[0], {"fit-paths", "equilibrium"}) + " (dynopt model --help)");

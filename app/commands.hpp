@@ -27,6 +27,8 @@ int cmdSpeech(const Args& args);     ///< `dynopt speech metrics|cache-paths ...
 int cmdReport(const Args& args);     ///< `dynopt report DIR [-o FILE]` (cmd_report.cpp)
 int cmdJump(const Args& args);       ///< `dynopt jump guess|metrics ...` (cmd_jump.cpp)
 int cmdModel(const Args& args);      ///< `dynopt model fit-paths MODEL.yaml...` (cmd_model.cpp)
+/// `dynopt model equilibrium MODEL.yaml ...` (cmd_model_equilibrium.cpp); args after the word
+int cmdModelEquilibrium(const Args& args);
 int cmdWalk(const Args& args);       ///< `dynopt walk metrics|template ...` (cmd_walk.cpp)
 
 /// Ctrl-C: the first stops the solver (or the simulation) after the current iteration (step),

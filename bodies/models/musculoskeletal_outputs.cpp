@@ -11,7 +11,9 @@
 /// and metabolic rates, differentiated by AD over that muscle's local inputs
 /// (e, a, [F~T], l, dl/dt) chained with its path (MusclePathJet); and/or a *direct* part, a
 /// constant or linear in one variable. Adding an output is adding one entry (and its test):
-/// outputNames(), outputUnit() and outputs() all read the table.
+/// outputNames(), outputUnit() and outputs() all read the table. About 610 lines in one file on
+/// purpose: the table's entries call the evaluator's private helpers, and splitting them apart
+/// would put the table in a header for one reader.
 #include <algorithm>
 #include <set>
 #include <string_view>

@@ -34,6 +34,19 @@ struct Column {
   std::function<std::string(int)> where;
 };
 
+/// Column j of a lower-triangle Hessian given as (row, column) -> value: rows j..n-1 checked.
+Column lowerHessianColumn(const std::map<std::pair<int, int>, double>& H, int n, int j) {
+  Column c;
+  c.analytic.assign(n, 0.0);
+  c.declared.assign(n, 0);
+  c.first_row = j;
+  for (int i = j; i < n; ++i) {
+    const auto it = H.find({i, j});
+    if (it != H.end()) c.analytic[i] = it->second, c.declared[i] = 1;
+  }
+  return c;
+}
+
 struct Estimate {
   std::vector<double> fd, uncertainty, step;
 };
@@ -239,14 +252,7 @@ DerivativeReport checkPointFunction(const PointFunction& f, const std::vector<do
     for (size_t s = 0; s < js.size(); ++s) g[js[s].second] += lam[js[s].first] * jv[s];
   };
   for (int j : columns) {
-    Column c;
-    c.analytic.assign(n, 0.0);
-    c.declared.assign(n, 0);
-    c.first_row = j;
-    for (int i = j; i < n; ++i) {
-      const auto it = H.find({i, j});
-      if (it != H.end()) c.analytic[i] = it->second, c.declared[i] = 1;
-    }
+    Column c = lowerHessianColumn(H, n, j);
     c.where = [&, j](int i) {
       return f.name() + " d2/dw" + std::to_string(i) + "dw" + std::to_string(j);
     };
@@ -315,14 +321,7 @@ DerivativeReport checkNlp(Nlp& nlp, const std::vector<double>& z0,
   std::map<std::pair<int, int>, double> H;
   for (size_t s = 0; s < hs.size(); ++s) H[hs[s]] += hv[s];
   for (int j : columns) {
-    Column c;
-    c.analytic.assign(n, 0.0);
-    c.declared.assign(n, 0);
-    c.first_row = j;
-    for (int i = j; i < n; ++i) {
-      const auto it = H.find({i, j});
-      if (it != H.end()) c.analytic[i] = it->second, c.declared[i] = 1;
-    }
+    Column c = lowerHessianColumn(H, n, j);
     c.where = [&, j](int i) {
       return "d2L/d" + nlp.variableName(i) + "d" + nlp.variableName(j);
     };

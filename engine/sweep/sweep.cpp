@@ -1,3 +1,6 @@
+/// \file sweep.cpp
+/// Running a sweep (sweep.hpp): child processes per point, post-processing, the table, plots
+/// and report; the sweep file itself is read in sweep_config.cpp.
 #include "engine/sweep/sweep.hpp"
 
 #include <fcntl.h>
@@ -5,7 +8,6 @@
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
@@ -20,6 +22,7 @@
 #include <sstream>
 #include <thread>
 
+#include "engine/config/config_loader.hpp"
 #include "engine/core/error.hpp"
 #include "engine/core/names.hpp"
 #include "engine/core/timer.hpp"
@@ -36,34 +39,6 @@ using nlohmann::json;
 namespace dynopt {
 
 namespace {
-
-std::string where(const std::string& file, const YAML::Node& n, const std::string& key) {
-  const auto m = n.Mark();
-  std::ostringstream os;
-  os << file;
-  if (m.line >= 0) os << ":" << (m.line + 1) << ":" << (m.column + 1);
-  os << ": " << key << ": ";
-  return os.str();
-}
-
-void checkKeys(const std::string& file, const YAML::Node& map, const std::string& path,
-               const std::vector<std::string>& allowed) {
-  if (!map.IsMap()) throw InputError(where(file, map, path) + "expected a mapping");
-  for (const auto& kv : map) {
-    const std::string k = kv.first.as<std::string>();
-    if (indexOf(allowed, k) < 0) {
-      std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      throw InputError(where(file, kv.first, path.empty() ? k : path + "." + k) +
-                       "unknown key" + didYouMean(k, allowed) + "; allowed: " + list);
-    }
-  }
-}
-
-std::string scalar(const std::string& file, const YAML::Node& n, const std::string& key) {
-  if (!n.IsScalar()) throw InputError(where(file, n, key) + "expected a scalar");
-  return n.as<std::string>();
-}
 
 volatile sig_atomic_t g_interrupted = 0;
 void onSigint(int) { g_interrupted = 1; }
@@ -122,185 +97,7 @@ const json* lookupMetric(const std::string& dir, const json& summary, const std:
   return lookup(it->second, path.substr(colon + 1));
 }
 
-std::string pointName(const SweepConfig& cfg, const std::vector<int>& idx) {
-  std::string s = "point";
-  for (size_t a = 0; a < idx.size(); ++a) {
-    std::string v = cfg.axes[a].values[idx[a]];
-    for (auto& c : v)
-      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-') c = '_';
-    s += "_" + std::to_string(idx[a]) + "-" + v;
-  }
-  return s;
-}
-
 }  // namespace
-
-SweepConfig loadSweepConfig(const std::string& path, const std::vector<std::string>& overrides) {
-  SweepConfig cfg;
-  cfg.file = path;
-  if (!fs::exists(path)) throw InputError(path + ": file not found");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ":" +
-                     std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
-  }
-  checkKeys(path, root, "",
-            {"task", "output", "jobs", "axes", "set", "metrics", "plots", "post", "report"});
-  if (!root["task"]) throw InputError(path + ": task: missing (the task file to sweep)");
-  const fs::path base = fs::path(path).parent_path();
-  cfg.task = scalar(path, root["task"], "task");
-  if (fs::path(cfg.task).is_relative()) cfg.task = (base / cfg.task).lexically_normal().string();
-  if (!fs::exists(cfg.task))
-    throw InputError(where(path, root["task"], "task") + "file not found: " + cfg.task);
-  cfg.output = root["output"] ? scalar(path, root["output"], "output")
-                              : "results/" + fs::path(path).stem().string();
-  if (root["jobs"]) {
-    try {
-      cfg.jobs = root["jobs"].as<int>();
-    } catch (...) {
-      throw InputError(where(path, root["jobs"], "jobs") + "expected an integer");
-    }
-    if (cfg.jobs < 0) throw InputError(where(path, root["jobs"], "jobs") + "must be >= 0");
-  }
-  const YAML::Node axes = root["axes"];
-  if (!axes || !axes.IsSequence() || axes.size() == 0)
-    throw InputError(where(path, axes ? axes : root, "axes") + "expected a non-empty list");
-  for (size_t i = 0; i < axes.size(); ++i) {
-    const std::string p = "axes[" + std::to_string(i) + "]";
-    const YAML::Node a = axes[i];
-    checkKeys(path, a, p, {"key", "values", "label", "transform", "chain_from"});
-    if (!a["key"]) throw InputError(where(path, a, p) + "key: missing");
-    SweepAxis ax;
-    ax.key = scalar(path, a["key"], p + ".key");
-    const YAML::Node vals = a["values"];
-    if (!vals || !vals.IsSequence() || vals.size() == 0)
-      throw InputError(where(path, vals ? vals : a, p + ".values") + "expected a non-empty list");
-    for (size_t k = 0; k < vals.size(); ++k)
-      ax.values.push_back(scalar(path, vals[k], p + ".values[" + std::to_string(k) + "]"));
-    ax.label = a["label"] ? scalar(path, a["label"], p + ".label") : ax.key;
-    if (a["transform"]) {
-      const std::string t = scalar(path, a["transform"], p + ".transform");
-      if (t != "none" && t != "reciprocal")
-        throw InputError(where(path, a["transform"], p + ".transform") +
-                         "expected none or reciprocal");
-      ax.reciprocal = t == "reciprocal";
-      if (ax.reciprocal)
-        for (size_t k = 0; k < ax.values.size(); ++k) {
-          char* end = nullptr;
-          const double v = std::strtod(ax.values[k].c_str(), &end);
-          if (!end || *end || v == 0.0)
-            throw InputError(where(path, vals[k], p + ".values[" + std::to_string(k) + "]") +
-                             "a reciprocal axis needs non-zero numbers");
-        }
-    }
-    if (a["chain_from"]) {
-      if (i != 0)
-        throw InputError(where(path, a["chain_from"], p + ".chain_from") +
-                         "only the first (chain) axis has warm-start chains");
-      const std::string v = scalar(path, a["chain_from"], p + ".chain_from");
-      const auto it = std::find(ax.values.begin(), ax.values.end(), v);
-      if (it == ax.values.end())
-        throw InputError(where(path, a["chain_from"], p + ".chain_from") + "'" + v +
-                         "' is not one of the axis values");
-      ax.chain_from = static_cast<int>(it - ax.values.begin());
-    }
-    cfg.axes.push_back(std::move(ax));
-  }
-  if (root["set"]) {
-    if (!root["set"].IsMap()) throw InputError(where(path, root["set"], "set") + "expected a mapping");
-    for (const auto& kv : root["set"])
-      cfg.set.push_back(kv.first.as<std::string>() + "=" + scalar(path, kv.second, "set"));
-  }
-  for (const auto& o : overrides) cfg.set.push_back(o);
-  if (root["metrics"]) {
-    if (!root["metrics"].IsSequence())
-      throw InputError(where(path, root["metrics"], "metrics") + "expected a list");
-    for (const auto& m : root["metrics"]) cfg.metrics.push_back(scalar(path, m, "metrics"));
-  }
-  if (root["plots"]) {
-    if (!root["plots"].IsSequence())
-      throw InputError(where(path, root["plots"], "plots") + "expected a list");
-    for (size_t i = 0; i < root["plots"].size(); ++i) {
-      const std::string p = "plots[" + std::to_string(i) + "]";
-      const YAML::Node pl = root["plots"][i];
-      checkKeys(path, pl, p, {"y", "label", "mark_min"});
-      if (!pl["y"]) throw InputError(where(path, pl, p) + "y: missing");
-      SweepPlot sp;
-      sp.y = scalar(path, pl["y"], p + ".y");
-      sp.label = pl["label"] ? scalar(path, pl["label"], p + ".label") : sp.y;
-      if (pl["mark_min"]) sp.mark_min = pl["mark_min"].as<bool>();
-      cfg.plots.push_back(sp);
-    }
-  }
-  if (root["report"]) {
-    try {
-      cfg.report = root["report"].as<bool>();
-    } catch (...) {
-      throw InputError(where(path, root["report"], "report") + "expected true or false");
-    }
-  }
-  if (root["post"]) {
-    const YAML::Node po = root["post"];
-    checkKeys(path, po, "post", {"command", "creates"});
-    if (!po["command"] || !po["command"].IsSequence() || po["command"].size() == 0)
-      throw InputError(where(path, po["command"] ? po["command"] : po, "post.command") +
-                       "expected a non-empty list (argv; {dynopt} and {dir} are substituted)");
-    for (size_t k = 0; k < po["command"].size(); ++k)
-      cfg.post.command.push_back(
-          scalar(path, po["command"][k], "post.command[" + std::to_string(k) + "]"));
-    if (!po["creates"])
-      throw InputError(where(path, po, "post") +
-                       "creates: missing (the file the command writes in the point folder)");
-    cfg.post.creates = scalar(path, po["creates"], "post.creates");
-  }
-  return cfg;
-}
-
-std::vector<std::vector<SweepPoint>> sweepChains(const SweepConfig& cfg) {
-  std::vector<std::vector<SweepPoint>> chains;
-  const int na = static_cast<int>(cfg.axes.size());
-  std::vector<int> rest(na, 0);  // indices of axes 1..na-1
-  const int n0 = static_cast<int>(cfg.axes[0].values.size());
-  const int c0 = cfg.axes[0].chain_from;
-  auto point = [&](int i) {
-    SweepPoint p;
-    p.index = rest;
-    p.index[0] = i;
-    p.dir = (fs::path(cfg.output) / "points" / pointName(cfg, p.index)).string();
-    return p;
-  };
-  while (true) {
-    std::vector<SweepPoint> up, down;
-    for (int i = c0; i < n0; ++i) up.push_back(point(i));
-    for (int i = c0 - 1; i >= 0; --i) down.push_back(point(i));
-    chains.push_back(std::move(up));
-    if (!down.empty()) chains.push_back(std::move(down));
-    int a = 1;
-    for (; a < na; ++a) {
-      if (++rest[a] < static_cast<int>(cfg.axes[a].values.size())) break;
-      rest[a] = 0;
-    }
-    if (a >= na) break;
-  }
-  return chains;
-}
-
-std::vector<std::string> pointOverrides(const SweepConfig& cfg, const std::vector<int>& index) {
-  std::vector<std::string> sets;
-  for (size_t a = 0; a < cfg.axes.size(); ++a) {
-    std::string v = cfg.axes[a].values[index[a]];
-    if (cfg.axes[a].reciprocal) {
-      char buf[64];
-      std::snprintf(buf, sizeof buf, "%.17g", 1.0 / std::strtod(v.c_str(), nullptr));
-      v = buf;
-    }
-    sets.push_back(cfg.axes[a].key + "=" + v);
-  }
-  sets.insert(sets.end(), cfg.set.begin(), cfg.set.end());
-  return sets;
-}
 
 namespace {
 
@@ -330,7 +127,7 @@ pid_t spawn(std::vector<std::string> args, const std::string& log, int err_fd = 
 
 pid_t launchPoint(const SweepConfig& cfg, const SweepPoint& p, const std::string& exe,
                   const std::string& warm) {
-  std::vector<std::string> args = {exe, "run", cfg.task, "-o", p.dir};
+  std::vector<std::string> args = {exe, "run", cfg.task.path, "-o", p.dir};
   for (const auto& s : pointOverrides(cfg, p.index)) args.push_back("--set=" + s);
   if (!warm.empty()) {
     // the warm start replaces any guess file of the task (file and result are exclusive)
@@ -347,7 +144,7 @@ pid_t launchPoint(const SweepConfig& cfg, const SweepPoint& p, const std::string
 /// the task checker's message, instead of as one failed run per point.
 /// \throws InputError with that message.
 void preflight(const SweepConfig& cfg, const std::string& exe) {
-  std::vector<std::string> args = {exe, "check", cfg.task};
+  std::vector<std::string> args = {exe, "check", cfg.task.path};
   for (const auto& s : pointOverrides(cfg, std::vector<int>(cfg.axes.size(), 0)))
     args.push_back("--set=" + s);
   int fds[2];  // the child's stderr; close-on-exec, so the child keeps only its fd 2
@@ -370,7 +167,7 @@ void preflight(const SweepConfig& cfg, const std::string& exe) {
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return;
   while (!err.empty() && err.back() == '\n') err.pop_back();
   throw InputError("sweep: the task does not build with the sweep's overrides (dynopt check " +
-                   cfg.task + " at the first grid point):\n" + err);
+                   cfg.task.path + " at the first grid point):\n" + err);
 }
 
 /// True when the point has a post command to run (its `creates` file is missing).
@@ -746,46 +543,6 @@ int runSweep(const SweepConfig& cfg, const std::string& exe, bool) {
   }
   if (g_interrupted) return 3;
   return total_nc > 0 ? 3 : 0;
-}
-
-int sweepMain(int argc, char** argv, const std::string& exe) {
-  std::string file;
-  std::vector<std::string> sets;
-  std::string out;
-  int jobs = -1;
-  for (int i = 0; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "-h" || a == "--help") {
-      std::printf(
-          "usage: dynopt sweep SWEEP.yaml [-o DIR] [--jobs N] [--set key=value]...\n\n"
-          "Solves the sweep file's task over the grid of its axes (first axis = warm-start\n"
-          "chain), in parallel processes, resuming finished points. Under mpirun each rank\n"
-          "takes a share of the chains and rank 0 writes the table.\n"
-          "Writes DIR/table.csv, DIR/table.json, one SVG per plot, one result folder per point.\n"
-          "--set overrides apply to every point. Exit: 0 all converged, 3 some did not, 2 bad input.\n");
-      return 0;
-    }
-    if ((a == "-o" || a == "--output") && i + 1 < argc) {
-      out = argv[++i];
-    } else if (a == "--jobs" && i + 1 < argc) {
-      jobs = std::atoi(argv[++i]);
-    } else if (a == "--set" && i + 1 < argc) {
-      sets.push_back(argv[++i]);
-    } else if (a.rfind("--set=", 0) == 0) {
-      sets.push_back(a.substr(6));
-    } else if (!a.empty() && a[0] == '-') {
-      throw InputError("sweep: unknown option '" + a + "' (see dynopt sweep --help)");
-    } else if (file.empty()) {
-      file = a;
-    } else {
-      throw InputError("sweep: more than one sweep file given");
-    }
-  }
-  if (file.empty()) throw InputError("sweep: no sweep file given (see dynopt sweep --help)");
-  SweepConfig cfg = loadSweepConfig(file, sets);
-  if (!out.empty()) cfg.output = out;
-  if (jobs >= 0) cfg.jobs = jobs;
-  return runSweep(cfg, exe);
 }
 
 }  // namespace dynopt

@@ -25,29 +25,70 @@
 /// `creates` file, so a resumed sweep post-processes only the points that lack it. A metric or
 /// plot path is a dot path into the point's summary.json, or `FILE:dot.path` into another JSON
 /// file of the point folder (e.g. `speech_metrics.json:energy.per_cycle_J`).
+#include <array>
+#include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
+
+#include "engine/config/config_io.hpp"
 
 namespace dynopt {
 
+/// What an axis passes to `--set`: its values, or their reciprocals.
+enum class AxisTransform { None, Reciprocal };
+template <>
+struct EnumNames<AxisTransform> {
+  static constexpr std::array<std::pair<AxisTransform, std::string_view>, 2> names{
+      {{AxisTransform::None, "none"}, {AxisTransform::Reciprocal, "reciprocal"}}};
+};
+
+/// The fields of a sweep file, each written once in its `visit` (read strictly by the config
+/// reader, so errors carry FILE:LINE:COL; `dynopt describe sweep` lists them). Members after
+/// the visited ones are derived by loadSweepConfig.
 struct SweepAxis {
   std::string key;                  ///< config key path, e.g. speech.frequency
   std::vector<std::string> values;  ///< as written in YAML (passed to --set verbatim)
-  std::string label;                ///< axis label for tables and plots
+  std::string label;                ///< axis label for tables and plots (default: key)
   /// What is passed to --set: the value itself, or its reciprocal (sweep a frequency f while
   /// setting a duration 1/f, e.g. problem.time.final).
-  bool reciprocal = false;
-  /// Chain axis only: index of the value the warm-start chains start from (`chain_from:` in
-  /// the file, one of the values). Each chain then splits in two independent chains, upwards
-  /// from it and downwards from its neighbour below, both seeded by the task's own guess: a
-  /// guess made for a mid value starts both near it, and twice as many chains share the cores.
+  AxisTransform transform = AxisTransform::None;
+  std::optional<std::string> chain_from_value;  ///< `chain_from:` as written
+  template <class V>
+  void visit(V& v) {
+    v("key", key, "-", "task config key path the axis sets, e.g. problem.time.final",
+      {.required = true});
+    v("values", values, "units of the key",
+      "the values, passed to --set as written (non-empty list)", {.required = true});
+    v("label", label, "-", "axis label in tables and plots (default: the key)");
+    v("transform", transform, "-",
+      "none: pass the values; reciprocal: pass 1/value (sweep a frequency, set a duration)");
+    v("chain_from", chain_from_value, "units of the key",
+      "first axis only: the value the warm-start chains start from (one of the values; the "
+      "chain splits into one upwards from it and one downwards from its neighbour below)");
+  }
+  void validate(const ConfigChecker& c) const;
+
+  bool reciprocal = false;  ///< transform == Reciprocal
+  /// Chain axis only: index of `chain_from` in the values (0 when not given). Each chain then
+  /// splits in two independent chains, upwards from it and downwards from its neighbour below,
+  /// both seeded by the task's own guess: a guess made for a mid value starts both near it, and
+  /// twice as many chains share the cores.
   int chain_from = 0;
 };
 
 struct SweepPlot {
   std::string y;      ///< summary.json path (dot-separated), or FILE:path (another JSON file)
-  std::string label;  ///< y-axis label
+  std::string label;  ///< y-axis label (default: y)
   bool mark_min = true;
+  template <class V>
+  void visit(V& v) {
+    v("y", y, "-", "metric: a dot path into summary.json, or FILE:dot.path into FILE",
+      {.required = true});
+    v("label", label, "-", "y-axis label (default: y)");
+    v("mark_min", mark_min, "-", "mark the minimum of each line");
+  }
 };
 
 /// Command run in every finished point (see the file comment).
@@ -55,25 +96,51 @@ struct SweepPost {
   std::vector<std::string> command;  ///< argv; "{dynopt}" and "{dir}" are substituted
   std::string creates;               ///< file (relative to the point folder) the command writes
   bool empty() const { return command.empty(); }
+  template <class V>
+  void visit(V& v) {
+    v("command", command, "-",
+      "argv of the command run in each finished point ({dynopt} and {dir} are substituted)");
+    v("creates", creates, "-",
+      "the file the command writes in the point folder (present = the point is done)");
+  }
+  void validate(const ConfigChecker& c) const;
 };
 
 struct SweepConfig {
-  std::string file;       ///< the sweep file itself (for messages)
-  std::string task;       ///< task file (absolute or relative to the sweep file)
-  std::string output;     ///< sweep folder (relative paths: to the working directory)
-  int jobs = 0;           ///< parallel processes; 0 = number of cores
+  FilePath task;       ///< task file (relative to the sweep file), stored absolute
+  std::string output;  ///< sweep folder (relative paths: to the working directory)
+  int jobs = 0;        ///< parallel processes; 0 = number of cores
   std::vector<SweepAxis> axes;
-  std::vector<std::string> set;      ///< extra "key=value" overrides for every point
+  NamedList<std::string> set;        ///< overrides for every point (key path -> value)
   std::vector<std::string> metrics;  ///< extra summary.json paths (or FILE:path) per point
   std::vector<SweepPlot> plots;
   SweepPost post;                    ///< optional per-point post-processing
   /// Write report.html (`dynopt report`: the table's metrics against the first axis, each
   /// point linked to its own report.html, written then, after the post-processing).
   bool report = true;
+  template <class V>
+  void visit(V& v) {
+    v("task", task, "-", "the task file to sweep (relative to this file)", {.required = true});
+    v("output", output, "-",
+      "sweep folder (relative to the working directory; default results/<sweep file stem>)");
+    v("jobs", jobs, "-", "parallel processes; 0 = number of cores", {.min = 0});
+    v("axes", axes, "-",
+      "the grid's axes (non-empty list); the first is the warm-start chain axis");
+    v("set", set, "-", "key path -> value overrides applied to every point");
+    v("metrics", metrics, "-", "extra table columns: summary.json dot paths or FILE:dot.path");
+    v("plots", plots, "-", "one SVG per entry: the metric against the first axis");
+    v("post", post, "-", "command run in each finished point (see dynopt sweep --help)");
+    v("report", report, "-", "write report.html (dynopt report) at the end");
+  }
+  void validate(const ConfigChecker& c) const;
+
+  std::string file;                     ///< the sweep file itself (for messages)
+  std::vector<std::string> overrides;   ///< the command line's --set, after `set`
 };
 
-/// Reads a sweep file strictly (unknown keys, wrong types, empty axes -> InputError with
-/// file:line:col).
+/// Reads a sweep file (includes allowed) strictly with the config reader: unknown keys, wrong
+/// types, empty axes, a missing task file -> ConfigError with FILE:LINE:COL. `overrides` are
+/// the command line's --set for every point.
 SweepConfig loadSweepConfig(const std::string& path, const std::vector<std::string>& overrides);
 
 /// One grid point: indices along each axis and its result folder.
@@ -92,8 +159,5 @@ int runSweep(const SweepConfig& cfg, const std::string& dynopt_exe, bool force_t
 
 /// Writes table.csv, table.json and the plots from whatever points have results.
 void writeSweepTable(const SweepConfig& cfg);
-
-/// `dynopt sweep` entry point (argv after the subcommand).
-int sweepMain(int argc, char** argv, const std::string& dynopt_exe);
 
 }  // namespace dynopt

@@ -1,4 +1,7 @@
 /// \file jump_metrics.cpp
+/// The jump's metrics, plots and re-simulation check (jump_metrics.hpp). About 610 lines in one
+/// file on purpose: the three read the same solution tables and contact layout through the
+/// file's private helpers.
 #include "tasks/jump/jump_metrics.hpp"
 
 #include <algorithm>

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
 #include <sstream>
 
 #include "engine/core/error.hpp"
@@ -18,56 +17,6 @@ namespace dynopt::tasks {
 
 namespace {
 
-constexpr const char* kUsage =
-    "usage: dynopt model equilibrium MODEL.yaml [--pose FILE] [--q NAME=VALUE]... [--free GLOB]...\n"
-    "                                [--min-activation A] [--hold-weight W] [--reserve GLOB]...\n"
-    "                                [--reserve-force F] [--reserve-weight W] [--free-weight W]\n"
-    "                                [--start-activation A] [-o FRAGMENT.yaml] [--force]\n"
-    "\n"
-    "The static start state of a musculoskeletal task. The pose (the first row of a CSV / .sto\n"
-    "file with coordinate columns, named with or without q/, and/or --q values; other\n"
-    "coordinates keep the model's default) is lowered until the contacts carry the body\n"
-    "weight, then the static equilibrium with free activations is solved: velocities zero,\n"
-    "every generalised force balanced, every elastic tendon at its isometric equilibrium,\n"
-    "minimising sum a^2 + sum_j w_j (q_j - pose_j)^2 with the activations (= excitations) in\n"
-    "[A, 1].\n"
-    "\n"
-    "  --pose FILE          coordinate values (rad or m), first row\n"
-    "  --q NAME=VALUE       one coordinate value (rad or m); overrides the file\n"
-    "  --free GLOB          coordinates that may move freely (weight 1e-2 per rad^2 or m^2);\n"
-    "                       default: the root joint's coordinates\n"
-    "  --hold-weight W      weight of the other coordinates (per rad^2 or m^2); default 0:\n"
-    "                       they are held exactly at the pose\n"
-    "  --free-weight W      weight of the free coordinates (per rad^2 or m^2, default 1e-2)\n"
-    "  --min-activation A   lower bound of activations and excitations (default 0.01)\n"
-    "  --start-activation A activations the solve starts from (default: the lower bound)\n"
-    "  --reserve GLOB       coordinates with an ideal moment actuator tau/<coordinate> (the\n"
-    "                       task's plant must have the same, e.g. a trunk without muscles);\n"
-    "                       cost W sum tau^2 in units of --reserve-force (N m or N, default\n"
-    "                       100); --reserve-weight W (default 1)\n"
-    "  -o FILE              write the fragment there (default: standard output); an existing\n"
-    "                       file is kept unless --force\n"
-    "\n"
-    "The solve has two stages: first with a reserve on every coordinate (weight 1e5, always\n"
-    "feasible), then as asked from that point.\n"
-    "\n"
-    "The fragment is a map {initial: {q/..., v/..., a/..., ft/...}} to include under a task's\n"
-    "problem: map (problem: {include: FRAGMENT.yaml}); its header records the command and the\n"
-    "ground force. Exit codes: 0 done, 2 bad input, 3 no equilibrium found.\n";
-
-double parseNumber(const std::string& s, const std::string& what) {
-  size_t pos = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(s, &pos);
-  } catch (const std::exception&) {
-    pos = 0;
-  }
-  if (pos != s.size() || !std::isfinite(v))
-    throw InputError(what + ": '" + s + "' is not a finite number");
-  return v;
-}
-
 std::string num(double v) {
   std::ostringstream os;
   os.precision(12);
@@ -77,75 +26,12 @@ std::string num(double v) {
 
 }  // namespace
 
-int equilibriumMain(const std::vector<std::string>& args) {
-  std::string model_file, pose_file, out_file;
-  std::vector<std::pair<std::string, double>> qset;
-  std::vector<std::string> free, reserves;
-  double reserve_force = 100.0, reserve_weight = 1.0, start_act = -1.0, free_weight = 1e-2;
-  double min_act = 0.01, hold = 0.0;
-  bool force = false;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw InputError("equilibrium: " + a + " needs a value");
-      return args[++i];
-    };
-    if (a == "-h" || a == "--help") {
-      std::cout << kUsage;
-      return 0;
-    } else if (a == "--pose") {
-      pose_file = value();
-    } else if (a == "--q") {
-      const std::string& kv = value();
-      const auto eq = kv.find('=');
-      if (eq == std::string::npos || eq == 0)
-        throw InputError("equilibrium: --q expects NAME=VALUE, got '" + kv + "'");
-      qset.emplace_back(kv.substr(0, eq), parseNumber(kv.substr(eq + 1), "--q " + kv));
-    } else if (a == "--free") {
-      free.push_back(value());
-    } else if (a == "--min-activation") {
-      min_act = parseNumber(value(), "--min-activation");
-      if (min_act < 0.0 || min_act >= 1.0)
-        throw InputError("equilibrium: --min-activation must be in [0, 1)");
-    } else if (a == "--hold-weight") {
-      hold = parseNumber(value(), "--hold-weight");
-      if (hold < 0.0) throw InputError("equilibrium: --hold-weight must be >= 0");
-    } else if (a == "--reserve-weight") {
-      reserve_weight = parseNumber(value(), "--reserve-weight");
-      if (reserve_weight < 0.0) throw InputError("equilibrium: --reserve-weight must be >= 0");
-    } else if (a == "--free-weight") {
-      free_weight = parseNumber(value(), "--free-weight");
-      if (free_weight < 0.0) throw InputError("equilibrium: --free-weight must be >= 0");
-    } else if (a == "--start-activation") {
-      start_act = parseNumber(value(), "--start-activation");
-    } else if (a == "--reserve") {
-      reserves.push_back(value());
-    } else if (a == "--reserve-force") {
-      reserve_force = parseNumber(value(), "--reserve-force");
-      if (reserve_force <= 0.0) throw InputError("equilibrium: --reserve-force must be > 0");
-    } else if (a == "-o" || a == "--output") {
-      out_file = value();
-    } else if (a == "--force") {
-      force = true;
-    } else if (!a.empty() && a[0] == '-') {
-      throw InputError("equilibrium: unknown option '" + a + "'" +
-                       didYouMean(a, {"--pose", "--q", "--free", "--min-activation",
-                                      "--hold-weight", "--reserve", "--reserve-force", "--output",
-                                      "--force"}));
-    } else if (model_file.empty()) {
-      model_file = a;
-    } else {
-      throw InputError("equilibrium: give one model file (got '" + model_file + "' and '" + a +
-                       "')");
-    }
-  }
-  if (model_file.empty()) {
-    std::cerr << kUsage;
-    return 2;
-  }
-  if (!out_file.empty() && !force && std::filesystem::exists(out_file))
-    throw InputError("equilibrium: '" + out_file + "' exists (use --force to replace it)");
-
+EquilibriumFragment solveEquilibriumFragment(const EquilibriumRequest& req) {
+  const std::string& model_file = req.model_file;
+  const double reserve_force = req.reserve_force, min_act = req.min_activation;
+  const double hold = req.hold_weight;
+  const auto& reserves = req.reserves;
+  const auto& free = req.free;
   bodies::MusculoskeletalPlantOptions po;
   po.min_excitation = min_act;
   po.reserve_coordinates = reserves;
@@ -160,7 +46,7 @@ int equilibriumMain(const std::vector<std::string>& args) {
   const int nq = static_cast<int>(names.size());
   Eigen::VectorXd q = s.skeleton.defaultCoordinates();
   std::vector<bool> given(nq, false);
-  auto setQ = [&](std::string name, double v, const std::string& where) {
+  auto setQ = [&](std::string name, double v) {
     if (name.rfind("q/", 0) == 0) name = name.substr(2);
     const int j = indexOf(names, name);
     if (j < 0) return false;
@@ -168,16 +54,15 @@ int equilibriumMain(const std::vector<std::string>& args) {
     given[j] = true;
     return true;
   };
-  if (!pose_file.empty()) {
-    const Table t = readTable(pose_file);
-    if (t.rows() < 1) throw InputError(pose_file + ": no data rows");
+  if (!req.pose_file.empty()) {
+    const Table t = readTable(req.pose_file);
+    if (t.rows() < 1) throw InputError(req.pose_file + ": no data rows");
     int used = 0;
-    for (size_t c = 1; c < t.columns.size(); ++c)
-      used += setQ(t.columns[c], t.data(0, static_cast<int>(c)), pose_file);
-    if (used == 0) throw InputError(pose_file + ": no column names a coordinate of the model");
+    for (size_t c = 1; c < t.columns.size(); ++c) used += setQ(t.columns[c], t.data(0, static_cast<int>(c)));
+    if (used == 0) throw InputError(req.pose_file + ": no column names a coordinate of the model");
   }
-  for (const auto& [n, v] : qset)
-    if (!setQ(n, v, "--q"))
+  for (const auto& [n, v] : req.q)
+    if (!setQ(n, v))
       throw InputError("equilibrium: --q: the model has no coordinate '" + n + "'" +
                        didYouMean(n, names));
   // free coordinates: --free globs, default the root joint's
@@ -198,7 +83,7 @@ int equilibriumMain(const std::vector<std::string>& args) {
   o.free_activations = true;
   o.activation = min_act;
   o.q_start = lowerToCarryWeight(s, q);
-  o.pose_weights = Eigen::VectorXd::Constant(nq, free_weight);
+  o.pose_weights = Eigen::VectorXd::Constant(nq, req.free_weight);
   o.fixed_coordinates.assign(nq, false);
   for (int j = 0; j < nq; ++j)
     if (!is_free[j]) {
@@ -206,14 +91,16 @@ int equilibriumMain(const std::vector<std::string>& args) {
       o.fixed_coordinates[j] = hold <= 0.0;
     }
   o.ipopt.max_iterations = 3000;
-  o.reserve_weight = reserve_weight;
-  o.start_activation = start_act;
+  o.reserve_weight = req.reserve_weight;
+  o.start_activation = req.start_activation;
   StaticEquilibriumOptions o1 = o;
-  o1.reserve_weight = std::max(reserve_weight, 1e5);
+  o1.reserve_weight = std::max(req.reserve_weight, 1e5);
   const StaticEquilibriumResult r1 = solveStaticEquilibrium(s1, o1);
-  std::cerr << "equilibrium: stage 1 (reserves on every coordinate): "
-            << (r1.converged ? "converged" : "not converged: " + r1.status) << ", "
-            << r1.iterations << " iterations";
+  EquilibriumFragment out;
+  std::ostringstream stage1;
+  stage1 << "stage 1 (reserves on every coordinate): "
+         << (r1.converged ? "converged" : "not converged: " + r1.status) << ", " << r1.iterations
+         << " iterations";
   {
     const auto cn1 = s1.plant->controlNames();
     const int nm1 = s1.plant->numMuscles();
@@ -221,9 +108,9 @@ int equilibriumMain(const std::vector<std::string>& args) {
     for (int j = nm1; j < s1.plant->numControls(); ++j)
       if (std::abs(r1.u[j] * reserve_force) > 0.1)
         big += " " + cn1[j] + " " + num(r1.u[j] * reserve_force);
-    std::cerr << (big.empty() ? "; every reserve below 0.1 N m or N" : "; reserves (N m or N):" + big);
+    stage1 << (big.empty() ? "; every reserve below 0.1 N m or N" : "; reserves (N m or N):" + big);
   }
-  std::cerr << "\n";
+  out.stage1 = stage1.str();
   o.x_start = r1.x;
   const StaticEquilibriumResult r = solveStaticEquilibrium(s, o);
 
@@ -239,8 +126,7 @@ int equilibriumMain(const std::vector<std::string>& args) {
   const double weight = p.totalMass() * s.model.gravity.norm();
   std::ostringstream os;
   os << "# Static start state of " << std::filesystem::path(model_file).filename().string()
-     << ", written by\n#   dynopt model equilibrium";
-  for (const auto& a : args) os << " " << a;
+     << ", written by\n#   " << req.command_line;
   os << "\n# " << (r.converged ? "converged" : "NOT converged (" + r.status + ")") << " in "
      << r.iterations << " iterations: vertical ground force " << num(y[0]) << " N (body weight "
      << num(weight) << " N), centre of mass height " << num(y[1]) << " m, largest activation "
@@ -280,20 +166,15 @@ int equilibriumMain(const std::vector<std::string>& args) {
   os << "initial:\n";
   const auto sn = p.stateNames();
   for (int i = 0; i < pl.nx; ++i) os << "  " << sn[i] << ": " << formatValue(r.x[i]) << "\n";
-  if (out_file.empty()) {
-    std::cout << os.str();
-  } else if (r.converged) {
-    writeFileAtomically(out_file, os.str());
-  } else {
-    // a failed solve never replaces a file (an earlier good fragment stays as it was)
-    std::cerr << "equilibrium: nothing written to '" << out_file
-              << "' (no equilibrium found; without -o the closest point is printed)\n";
-  }
-  std::cerr << "equilibrium: " << (r.converged ? "converged" : "not converged: " + r.status)
-            << ", " << r.iterations << " iterations, ground force " << y[0] << " N of " << weight
-            << " N, largest activation " << r.max_activation << ", max |M0 qdd| "
-            << r.max_generalised_residual << "\n";
-  return r.converged ? 0 : 3;
+  std::ostringstream summary;
+  summary << (r.converged ? "converged" : "not converged: " + r.status) << ", " << r.iterations
+          << " iterations, ground force " << y[0] << " N of " << weight
+          << " N, largest activation " << r.max_activation << ", max |M0 qdd| "
+          << r.max_generalised_residual;
+  out.converged = r.converged;
+  out.text = os.str();
+  out.summary = summary.str();
+  return out;
 }
 
 }  // namespace dynopt::tasks

@@ -4,6 +4,7 @@
 /// a set of prepared states and reports the median and minimum time per call.
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <vector>
 
 namespace dynopt::bench {
@@ -24,6 +25,15 @@ Timing timeCalls(int calls, int states, int repeats, F&& body) {
   }
   std::sort(samples.begin(), samples.end());
   return {samples[repeats / 2], samples.front()};
+}
+
+/// Prints one timing line; with `target` > 0 also whether the median meets it.
+inline void report(const char* what, const Timing& t, double target = 0.0) {
+  if (target > 0)
+    std::printf("%-46s median %8.2f us   min %8.2f us   (target <= %.0f us: %s)\n", what,
+                t.median, t.min, target, t.median <= target ? "met" : "NOT met");
+  else
+    std::printf("%-46s median %8.2f us   min %8.2f us\n", what, t.median, t.min);
 }
 
 }  // namespace dynopt::bench

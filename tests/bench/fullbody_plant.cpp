@@ -45,6 +45,7 @@ constexpr int kRepeats = 15;
 
 volatile double g_sink = 0.0;
 
+using bench::report;
 using bench::Timing;
 
 template <class F>
@@ -52,13 +53,6 @@ Timing time(int calls, F&& body) {
   return bench::timeCalls(calls, kStates, kRepeats, body);
 }
 
-void report(const char* what, const Timing& t, double target) {
-  if (target > 0)
-    std::printf("%-44s median %9.2f us   min %9.2f us   (target <= %.0f us: %s)\n", what,
-                t.median, t.min, target, t.median <= target ? "met" : "NOT met");
-  else
-    std::printf("%-44s median %9.2f us   min %9.2f us\n", what, t.median, t.min);
-}
 
 }  // namespace
 

@@ -26,6 +26,7 @@ constexpr int kRepeats = 15;
 
 volatile double g_sink = 0.0;
 
+using bench::report;
 using bench::Timing;
 
 template <class F>
@@ -33,9 +34,6 @@ Timing time(int calls, F&& body) {
   return bench::timeCalls(calls, kStates, kRepeats, body);
 }
 
-void report(const char* what, const Timing& t) {
-  std::printf("%-46s median %8.2f us   min %8.2f us\n", what, t.median, t.min);
-}
 
 void benchPlant(const std::string& file, bool rigid) {
   bodies::MusculoskeletalPlantOptions o;

@@ -96,3 +96,65 @@ TEST(SweepChains, BadChainFromIsAnInputErrorWithItsLine) {
     EXPECT_NE(std::string(e.what()).find("first (chain) axis"), std::string::npos) << e.what();
   }
 }
+
+namespace {
+/// The message of loading `text` as a sweep file ("" when it loads).
+std::string loadError(const std::string& text) {
+  SweepFile f(text);
+  try {
+    dynopt::loadSweepConfig(f.path.string(), {});
+  } catch (const dynopt::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+// The sweep file goes through the task files' config reader: each bad key is named with its
+// line and column, and includes work as in task files.
+TEST(SweepFileReader, BadKeysAreNamedAtTheirLineAndColumn) {
+  struct Case {
+    std::string text, where, what;
+  };
+  const std::vector<Case> cases = {
+      {"task: t.yaml\naxes: []\n", ":2:", "axes: expected a non-empty list"},
+      {"task: nope.yaml\naxes: [{key: a, values: [1]}]\n", ":1:", "task: file not found"},
+      {"task: t.yaml\naxes: [{key: a, values: [1, 0], transform: reciprocal}]\n", ":2:",
+       "values[1] = '0'"},
+      {"task: t.yaml\naxes: [{key: a, values: [1], transform: reciprokal}]\n", ":2:",
+       "did you mean 'reciprocal'"},
+      {"task: t.yaml\naxes: [{key: a, values: [1]}]\npost: {creates: x.json}\n", ":3:",
+       "post.command: expected a non-empty list"},
+      {"task: t.yaml\naxes: [{key: a, values: [1]}]\njobs: -1\n", ":3:", "jobs: must be >= 0"},
+      {"task: t.yaml\naxes: [{key: a, values: [1], colour: red}]\n", ":2:",
+       "axes[0].colour"},
+      {"task: t.yaml\naxes: [{key: a, values: [1]}]\nset: {b: [1, 2]}\n", ":3:", "set.b"},
+      {"axes: [{key: a, values: [1]}]\n", ":1:", "missing required key 'task'"},
+  };
+  for (const auto& c : cases) {
+    const std::string m = loadError(c.text);
+    EXPECT_NE(m.find(c.where), std::string::npos) << c.text << " -> " << m;
+    EXPECT_NE(m.find(c.what), std::string::npos) << c.text << " -> " << m;
+  }
+}
+
+TEST(SweepFileReader, IncludesDefaultsAndDerivedFields) {
+  SweepFile f("include: axes.yaml\ntask: t.yaml\nset: {solver.tol: 1e-8}\n"
+              "plots: [{y: objective}]\n");
+  std::ofstream(f.dir / "axes.yaml")
+      << "axes:\n  - {key: problem.time.final, values: [0.5, 0.25], transform: reciprocal,"
+         " chain_from: 0.25}\n";
+  const auto cfg = dynopt::loadSweepConfig(f.path.string(), {"solver.max_iterations=5"});
+  ASSERT_EQ(cfg.axes.size(), 1u);
+  EXPECT_TRUE(cfg.axes[0].reciprocal);
+  EXPECT_EQ(cfg.axes[0].chain_from, 1);
+  EXPECT_EQ(cfg.axes[0].label, "problem.time.final");  // default label: the key
+  EXPECT_EQ(cfg.plots.at(0).label, "objective");
+  EXPECT_EQ(cfg.output, "results/sweep");
+  EXPECT_TRUE(fs::path(cfg.task.path).is_absolute());
+  EXPECT_TRUE(fs::equivalent(cfg.task.path, f.dir / "t.yaml"));
+  const auto sets = dynopt::pointOverrides(cfg, {1});
+  const std::vector<std::string> expected = {"problem.time.final=4", "solver.tol=1e-8",
+                                             "solver.max_iterations=5"};
+  EXPECT_EQ(sets, expected);
+}

@@ -1,0 +1,128 @@
+/// \file sweep_config.cpp
+/// Sweep files (sweep.hpp): their checks, loading through the config reader, the grid's chains
+/// and each point's overrides.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include "engine/config/config_loader.hpp"
+#include "engine/core/error.hpp"
+#include "engine/sweep/sweep.hpp"
+
+namespace fs = std::filesystem;
+
+namespace dynopt {
+
+namespace {
+
+std::string pointName(const SweepConfig& cfg, const std::vector<int>& idx) {
+  std::string s = "point";
+  for (size_t a = 0; a < idx.size(); ++a) {
+    std::string v = cfg.axes[a].values[idx[a]];
+    for (auto& c : v)
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-') c = '_';
+    s += "_" + std::to_string(idx[a]) + "-" + v;
+  }
+  return s;
+}
+
+}  // namespace
+
+void SweepAxis::validate(const ConfigChecker& c) const {
+  if (values.empty()) c.fail("values", "expected a non-empty list");
+  if (transform == AxisTransform::Reciprocal)
+    for (size_t k = 0; k < values.size(); ++k) {
+      char* end = nullptr;
+      const double v = std::strtod(values[k].c_str(), &end);
+      if (!end || *end || v == 0.0 || !std::isfinite(v))
+        c.fail("values", "a reciprocal axis needs finite non-zero numbers (values[" +
+                             std::to_string(k) + "] = '" + values[k] + "')");
+    }
+  // the axis' own path is "axes[I]": only the first axis chains
+  if (chain_from_value && c.path().size() > 3 && c.path().compare(c.path().size() - 3, 3, "[0]"))
+    c.fail("chain_from", "only the first (chain) axis has warm-start chains");
+  if (chain_from_value &&
+      std::find(values.begin(), values.end(), *chain_from_value) == values.end())
+    c.fail("chain_from", "'" + *chain_from_value + "' is not one of the axis values");
+}
+
+void SweepPost::validate(const ConfigChecker& c) const {
+  if (command.empty())
+    c.fail("command", "expected a non-empty list (argv; {dynopt} and {dir} are substituted)");
+  if (creates.empty())
+    c.fail("creates", "missing (the file the command writes in the point folder)");
+}
+
+void SweepConfig::validate(const ConfigChecker& c) const {
+  if (axes.empty()) c.fail("axes", "expected a non-empty list");
+  if (!fs::exists(task.path)) c.fail("task", "file not found: " + task.path);
+}
+
+SweepConfig loadSweepConfig(const std::string& path, const std::vector<std::string>& overrides) {
+  if (!fs::exists(path)) throw InputError(path + ": file not found");
+  const ConfigNode root = loadConfigFile(path);
+  ReadContext ctx;
+  SweepConfig cfg = readConfig<SweepConfig>(root, ctx);
+  cfg.file = path;
+  cfg.overrides = overrides;
+  if (cfg.output.empty()) cfg.output = "results/" + fs::path(path).stem().string();
+  for (auto& ax : cfg.axes) {
+    if (ax.label.empty()) ax.label = ax.key;
+    ax.reciprocal = ax.transform == AxisTransform::Reciprocal;
+    if (ax.chain_from_value)
+      ax.chain_from = static_cast<int>(
+          std::find(ax.values.begin(), ax.values.end(), *ax.chain_from_value) - ax.values.begin());
+  }
+  for (auto& pl : cfg.plots)
+    if (pl.label.empty()) pl.label = pl.y;
+  return cfg;
+}
+
+std::vector<std::vector<SweepPoint>> sweepChains(const SweepConfig& cfg) {
+  std::vector<std::vector<SweepPoint>> chains;
+  const int na = static_cast<int>(cfg.axes.size());
+  std::vector<int> rest(na, 0);  // indices of axes 1..na-1
+  const int n0 = static_cast<int>(cfg.axes[0].values.size());
+  const int c0 = cfg.axes[0].chain_from;
+  auto point = [&](int i) {
+    SweepPoint p;
+    p.index = rest;
+    p.index[0] = i;
+    p.dir = (fs::path(cfg.output) / "points" / pointName(cfg, p.index)).string();
+    return p;
+  };
+  while (true) {
+    std::vector<SweepPoint> up, down;
+    for (int i = c0; i < n0; ++i) up.push_back(point(i));
+    for (int i = c0 - 1; i >= 0; --i) down.push_back(point(i));
+    chains.push_back(std::move(up));
+    if (!down.empty()) chains.push_back(std::move(down));
+    int a = 1;
+    for (; a < na; ++a) {
+      if (++rest[a] < static_cast<int>(cfg.axes[a].values.size())) break;
+      rest[a] = 0;
+    }
+    if (a >= na) break;
+  }
+  return chains;
+}
+
+std::vector<std::string> pointOverrides(const SweepConfig& cfg, const std::vector<int>& index) {
+  std::vector<std::string> sets;
+  for (size_t a = 0; a < cfg.axes.size(); ++a) {
+    std::string v = cfg.axes[a].values[index[a]];
+    if (cfg.axes[a].reciprocal) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.17g", 1.0 / std::strtod(v.c_str(), nullptr));
+      v = buf;
+    }
+    sets.push_back(cfg.axes[a].key + "=" + v);
+  }
+  for (const auto& [key, value] : cfg.set.items) sets.push_back(key + "=" + value);
+  sets.insert(sets.end(), cfg.overrides.begin(), cfg.overrides.end());
+  return sets;
+}
+
+}  // namespace dynopt
