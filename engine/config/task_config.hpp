@@ -114,6 +114,7 @@ struct GuessConfig {
   FilePath file;             ///< CSV or .sto with a time column and named columns
   FilePath result;           ///< a previous run folder (its states.csv and controls.csv)
   NamedList<double> values;  ///< glob -> constant value (SI), applied before file/result
+  FilePath nlp_point;        ///< a run's nlp_point.csv: warm start (primal and dual)
 
   template <class V>
   void visit(V& v) {
@@ -121,6 +122,10 @@ struct GuessConfig {
       "CSV or OpenSim .sto file (time column + variable columns), interpolated onto the grid");
     v("result", result, "-", "folder of a previous dynopt run (reads states.csv, controls.csv)");
     v("values", values, "SI", "constant guesses: variable name or glob -> value");
+    v("nlp_point", nlp_point, "-",
+      "nlp_point.csv of an earlier run of the same task and mesh: Ipopt starts from its "
+      "variables and multipliers (warm_start_init_point); used only when every variable and "
+      "constraint name matches, else the run says why and starts from the guess above");
   }
   void validate(const ConfigChecker& c) const;
   bool operator==(const GuessConfig&) const = default;
@@ -187,6 +192,7 @@ struct ProblemConfig {
 struct OutputConfig {
   std::string dir;  ///< results folder; empty = results/<name> (relative to the current dir)
   bool write_sto = true;
+  bool write_nlp_point = true;
   bool report = true;
 
   template <class V>
@@ -194,6 +200,9 @@ struct OutputConfig {
     v("dir", dir, "-",
       "results folder, relative to the current directory (empty = results/<name>)");
     v("write_sto", write_sto, "-", "also write solution.sto (OpenSim storage)");
+    v("write_nlp_point", write_nlp_point, "-",
+      "also write nlp_point.csv (Ipopt's final variables and multipliers, for "
+      "problem.guess.nlp_point)");
     v("report", report, "-",
       "write report.html after the run, a self-contained page with the summary, plots and an "
       "animation, for plants that have a report post step (dynopt describe post_step); "

@@ -273,6 +273,8 @@ void writeResultFolder(const fs::path& dir_in, const Solution& s, const std::str
     if (opt.write_sto)
       writeFile(tmp / "solution.sto", tableText(fullTable(s.trajectory), true, s.name));
     writeFile(tmp / "iterations.csv", iterationsCsv(s.log));
+    if (s.nlp_point && opt.write_nlp_point)
+      writeFile(tmp / "nlp_point.csv", nlpPointCsv(*s.nlp_point, s.name));
     writeFile(tmp / "config.resolved.yaml", resolved_yaml);
     for (const auto& [name, text] : opt.extra_files) {
       const fs::path f(name);

@@ -21,6 +21,7 @@ namespace dynopt {
 
 struct ResultOptions {
   bool write_sto = true;
+  bool write_nlp_point = true;  ///< nlp_point.csv when the solution has one
   bool force = false;  ///< replace an existing folder
   /// Further files (name, text) written into the folder with the others (e.g. the ground
   /// reaction forces of a simulation); names must be plain file names.

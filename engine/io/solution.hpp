@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/function/derivative_check.hpp"
+#include "engine/io/nlp_point_io.hpp"
 #include "engine/io/trajectory.hpp"
 #include "engine/solver/ipopt_solver.hpp"
 
@@ -50,6 +51,9 @@ struct Solution {
   /// transcription work counters (Transcription::counters), in summary.json "counters"
   std::vector<std::pair<std::string, double>> counters;
   std::optional<DerivativeReport> derivative_check;
+  /// Ipopt's final primal-dual point with the NLP's names (nlp_point.csv; absent when Ipopt
+  /// ended before reporting one, or the results are not its final iterate)
+  std::optional<NamedNlpPoint> nlp_point;
 };
 
 }  // namespace dynopt

@@ -69,8 +69,17 @@ class Adapter final : public Ipopt::TNLP {
     nlp_.bounds(xl, xu, gl, gu);
     return true;
   }
-  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*,
-                          Index, bool init_lambda, Number*) override {
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_L,
+                          Number* z_U, Index m, bool init_lambda, Number* lambda) override {
+    if (warm_) {
+      if (init_x) std::copy(warm_->x.begin(), warm_->x.end(), x);
+      if (init_z) {
+        std::copy(warm_->z_lower.begin(), warm_->z_lower.end(), z_L);
+        std::copy(warm_->z_upper.begin(), warm_->z_upper.end(), z_U);
+      }
+      if (init_lambda) std::copy(warm_->lambda.begin(), warm_->lambda.end(), lambda);
+      return true;
+    }
     if (init_x) nlp_.startPoint(x);
     return !init_z && !init_lambda;
   }
@@ -166,15 +175,18 @@ class Adapter final : public Ipopt::TNLP {
     }
     return true;
   }
-  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*,
-                         const Number*, Index m, const Number*, const Number* lambda,
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_L,
+                         const Number* z_U, Index m, const Number*, const Number* lambda,
                          Number obj, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
     res_.z.assign(x, x + n);
+    res_.z_lower.assign(z_L, z_L + n);
+    res_.z_upper.assign(z_U, z_U + n);
     res_.lambda.assign(lambda, lambda + m);
     res_.objective = obj;
   }
 
+  const NlpPoint* warm_ = nullptr;
   double eval_s_ = 0.0;
   bool interrupted_ = false, wall_ = false, memory_ = false;
   Stopwatch clock_;
@@ -234,7 +246,13 @@ void keepSolverWorkspaceOnTheHeap() {
 
 }  // namespace
 
-NlpResult IpoptSolver::solve(Nlp& nlp) const {
+NlpResult IpoptSolver::solve(Nlp& nlp, const NlpPoint* warm) const {
+  if (warm) {
+    const size_t n = nlp.numVariables(), m = nlp.numConstraints();
+    if (warm->x.size() != n || warm->z_lower.size() != n || warm->z_upper.size() != n ||
+        warm->lambda.size() != m)
+      throw InternalError("IpoptSolver: the warm-start point does not match the NLP's sizes");
+  }
   NlpResult res;
   Stopwatch wall;
   keepSolverWorkspaceOnTheHeap();
@@ -273,11 +291,19 @@ NlpResult IpoptSolver::solve(Nlp& nlp) const {
                      "use limited_memory");
   str("hessian_approximation", exact ? "exact" : "limited-memory");
   in("limited_memory_max_history", opt_.limited_memory_max_history);
+  if (warm) {
+    str("warm_start_init_point", "yes");
+    for (const char* k : {"warm_start_bound_push", "warm_start_bound_frac",
+                          "warm_start_slack_bound_push", "warm_start_slack_bound_frac",
+                          "warm_start_mult_bound_push"})
+      num(k, 1e-9);
+  }
   for (const auto& [k, v] : opt_.extra.items) setOption(o, k, v);
   if (app->Initialize("") != Ipopt::Solve_Succeeded)
     throw InternalError("Ipopt failed to initialise");
 
   Ipopt::SmartPtr<Adapter> ad = new Adapter(nlp, opt_, res, progress_sink);
+  ad->warm_ = warm;
   const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(Ipopt::GetRawPtr(ad));
   res.ipopt_status = static_cast<int>(st);
   switch (st) {

@@ -129,12 +129,22 @@ struct IterationRecord {
   double objective, inf_pr, inf_du, mu, elapsed;
 };
 
+/// A primal-dual point of an NLP in the solver's variables: x, the multipliers of the lower and
+/// upper variable bounds (>= 0) and of the constraints. A run writes its final point
+/// (nlp_point.csv, engine/io/nlp_point_io.hpp); a later run of the same NLP can start Ipopt
+/// from it (warm start), which keeps the active set and the barrier state of the solution.
+struct NlpPoint {
+  std::vector<double> x, z_lower, z_upper, lambda;
+  bool empty() const { return x.empty(); }
+};
+
 struct NlpResult {
   SolveStatus status = SolveStatus::Failed;
   int ipopt_status = -100;     ///< Ipopt's ApplicationReturnStatus
   std::string ipopt_message;
   std::vector<double> z;       ///< final (or last) iterate, solver variables
   std::vector<double> lambda;  ///< constraint multipliers
+  std::vector<double> z_lower, z_upper;  ///< bound multipliers at the end (empty: none)
   double objective = 0.0;
   double constraint_violation = 0.0;  ///< Ipopt's unscaled max violation at the end
   int iterations = 0;
@@ -160,8 +170,10 @@ std::atomic<bool>& stopRequested();
 class IpoptSolver {
  public:
   explicit IpoptSolver(IpoptOptions opt) : opt_(std::move(opt)) {}
-  /// Solves from `nlp.startPoint()`. Throws InputError for options Ipopt rejects.
-  NlpResult solve(Nlp& nlp) const;
+  /// Solves from `nlp.startPoint()`, or from `warm` (primal and dual, Ipopt's
+  /// warm_start_init_point with bound pushes of 1e-9 unless `ipopt:` sets them; its sizes must
+  /// match the NLP's). Throws InputError for options Ipopt rejects.
+  NlpResult solve(Nlp& nlp, const NlpPoint* warm = nullptr) const;
   /// Sink for progress lines (default: stderr).
   std::function<void(const std::string&)> progress_sink;
 

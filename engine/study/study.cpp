@@ -81,6 +81,7 @@ Study::Study(const LoadedTask& task, const RegistrySet& reg, LogSink log)
   Stopwatch sw;
   buildProblem(reg);
   buildGuess();
+  loadWarmStart();
   setup_seconds_ = sw.seconds();
 }
 
@@ -221,6 +222,29 @@ void Study::buildGuess() {
     m.fail(key, "no column names a state or control of the plant (columns: " + cols + ")");
   }
   transcription_->setGuess(tr);
+}
+
+void Study::loadWarmStart() {
+  const GuessConfig& g = task_.config.problem.guess;
+  if (g.nlp_point.empty()) return;
+  const std::string key = "problem.guess.nlp_point";
+  std::error_code ec;
+  if (!fs::is_regular_file(g.nlp_point.path, ec))
+    task_.marks.fail(key, "cannot read the NLP point file '" + g.nlp_point.path + "'");
+  NamedNlpPoint p;
+  try {
+    p = readNlpPoint(g.nlp_point.path);
+  } catch (const InputError& e) {
+    throw ConfigError(std::string(e.what()) + " (NLP point of " + task_.marks.key(key).str() +
+                      ": " + key + ")");
+  }
+  const std::string why = nlpPointMismatch(p, transcription_->nlp());
+  if (!why.empty()) {
+    log("dynopt: " + key + " not used: " + why + "; starting from the guess");
+    return;
+  }
+  warm_start_ = std::move(p.point);
+  guess_source_ += " (warm start: variables and multipliers of " + g.nlp_point.path + ")";
 }
 
 ProblemSize Study::size() const {
@@ -384,7 +408,9 @@ Solution Study::solve() {
   log("dynopt: solving '" + task_.config.name + "': " + std::to_string(sz.variables) +
       " variables, " + std::to_string(sz.constraints) + " constraints, " +
       task_.config.transcription.type + ", hessian " + std::string(enumName(ipopt_.hessian)));
-  NlpResult r = located(task_.marks, "solver", [&] { return solver.solve(nlp); });
+  NlpResult r = located(task_.marks, "solver", [&] {
+    return solver.solve(nlp, warm_start_ ? &*warm_start_ : nullptr);
+  });
 
   Solution s;
   s.name = task_.config.name;
@@ -442,6 +468,14 @@ Solution Study::solve() {
   s.log = r.log;
   s.counters = transcription_->counters();
   s.derivative_check = derivative_report_;
+  if (s.iterate == "final" && r.z_lower.size() == r.z.size() &&
+      r.lambda.size() == static_cast<size_t>(nlp.numConstraints())) {
+    NamedNlpPoint p;
+    p.point = {r.z, r.z_lower, r.z_upper, r.lambda};
+    for (int j = 0; j < nlp.numVariables(); ++j) p.variables.push_back(nlp.variableName(j));
+    for (int i = 0; i < nlp.numConstraints(); ++i) p.constraints.push_back(nlp.constraintName(i));
+    s.nlp_point = std::move(p);
+  }
   log("dynopt: " + s.status + " (" + s.ipopt_status_name + ") after " +
       std::to_string(s.iterations) + " iterations; objective " + fmt("%.10g", s.objective) +
       ", max violation " + fmt("%.2e", s.max_constraint_violation) + ", " +
@@ -476,6 +510,7 @@ RunOutcome runTask(const LoadedTask& task, const RegistrySet& reg, const RunOpti
   out.dir = dir;
   ResultOptions ro;
   ro.write_sto = task.config.output.write_sto;
+  ro.write_nlp_point = task.config.output.write_nlp_point;
   ro.force = opt.force;
   writeResultFolder(dir, out.solution, resolvedYaml(task.config), ro);
   const auto log = [&](const std::string& line) {

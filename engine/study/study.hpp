@@ -60,6 +60,7 @@ class Study {
  private:
   void buildProblem(const RegistrySet& reg);
   void buildGuess();
+  void loadWarmStart();
   void log(const std::string& line) const;
 
   LoadedTask task_;
@@ -69,6 +70,7 @@ class Study {
   IpoptOptions ipopt_;
   TranscriptionPtr transcription_;
   std::string guess_source_ = "bound midpoints";
+  std::optional<NlpPoint> warm_start_;  ///< from problem.guess.nlp_point, when it matches
   double setup_seconds_ = 0.0;
   std::optional<DerivativeReport> derivative_report_;
 };

@@ -90,3 +90,51 @@ TEST_F(StudyTest, GuessFromAResultFolderAndAFile) {
                 .find("no column names a state or control"),
             std::string::npos);
 }
+
+// problem.guess.nlp_point: a run's final variables and multipliers start the next run of the
+// same NLP (Ipopt's warm start). The control bound of 5 m/s^2 is active at the start and the
+// end of the motion (the free optimum u = 6 - 12 t reaches 6), so the bound multipliers matter.
+TEST_F(StudyTest, WarmStartFromTheNlpPointOfAnEarlierRun) {
+  TempDir t;
+  const std::string text =
+      dynopt::testing::doubleIntegratorTask(
+          "transcription: { type: hermite_simpson, intervals: 10 }\n"
+          "solver: { type: ipopt, tolerance: 1.0e-9, progress: false }\n");
+  const std::string bounded = "plant.control_bound=5";
+  const RunOutcome cold = dynopt::testing::runTaskText(reg, text, t.path / "cold", {bounded});
+  ASSERT_TRUE(cold.solution.converged);
+  ASSERT_TRUE(fs::exists(t.path / "cold" / "nlp_point.csv"));
+  EXPECT_GT(cold.solution.iterations, 3);
+  const std::string point = "problem.guess.nlp_point=" + (t.path / "cold" / "nlp_point.csv").string();
+  std::vector<std::string> lines;
+  auto keep = [&](const std::string& l) { lines.push_back(l); };
+  const RunOutcome warm =
+      dynopt::testing::runTaskText(reg, text, t.path / "warm", {bounded, point}, keep);
+  ASSERT_TRUE(warm.solution.converged);
+  EXPECT_LE(warm.solution.iterations, 1) << "cold start: " << cold.solution.iterations;
+  EXPECT_NEAR(warm.solution.objective, cold.solution.objective, 1e-9);
+  // another mesh: the point is not used (and the run says so), the solve starts from the guess
+  lines.clear();
+  const RunOutcome other = dynopt::testing::runTaskText(
+      reg, text, t.path / "other", {bounded, point, "transcription.intervals=12"}, keep);
+  EXPECT_TRUE(other.solution.converged);
+  bool said = false;
+  for (const auto& l : lines) said = said || l.find("nlp_point not used") != std::string::npos;
+  EXPECT_TRUE(said);
+  EXPECT_GT(other.solution.iterations, 1);
+  // output.write_nlp_point: false writes none
+  dynopt::testing::runTaskText(reg, text, t.path / "none", {bounded, "output.write_nlp_point=false"});
+  EXPECT_FALSE(fs::exists(t.path / "none" / "nlp_point.csv"));
+}
+
+TEST_F(StudyTest, BadNlpPointFileIsAnErrorAtItsKey) {
+  TempDir t;
+  const auto bad = t.write("p.csv", "kind,value,z_lower,z_upper,name\nx,1,0,0\n");
+  const std::string m = buildError(kDi, {"problem.guess.nlp_point=" + bad.string()});
+  EXPECT_NE(m.find("p.csv:2:"), std::string::npos) << m;
+  EXPECT_NE(m.find("problem.guess.nlp_point"), std::string::npos) << m;
+  const std::string missing =
+      buildError(kDi, {"problem.guess.nlp_point=" + (t.path / "nope.csv").string()});
+  EXPECT_NE(missing.find("--set[1]"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("cannot read the NLP point file"), std::string::npos) << missing;
+}
