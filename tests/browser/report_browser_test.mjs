@@ -11,8 +11,10 @@
 //     one rotation and three translations, three markers in the sagittal plane; for the
 //     sweep: one line per opening A),
 //   - the sweep report links every finished point's report, and following a link opens it.
-// Screenshots at two animation times go to OUT (jaw_t0.png, jaw_t1.png) with the sweep page
-// (sweep.png) and the README picture (readme_report.png).
+// The planar squat jump's report: no console errors, no request outside, the skeleton drawn and
+// moving, ground reaction force plots per foot, 18 muscles, 10 coordinates.
+// Screenshots at two animation times go to OUT (jaw_t0.png, jaw_t1.png, jump_t0.png,
+// jump_t1.png) with the sweep page (sweep.png) and the README picture (readme_report.png).
 //
 // usage: node report_browser_test.mjs WEB_DIR OUT_DIR   (OUT_DIR holds jaw/ and sweep/)
 import { createRequire } from 'node:module';
@@ -152,6 +154,35 @@ async function seriesCounts(page) {
   await page.setViewportSize({ width: 1280, height: 1100 });
   await page.evaluate(() => window.scrollTo(0, 0));
   await page.screenshot({ path: path.join(outDir, 'readme_report.png') });
+  await page.close();
+}
+
+// ---- the planar squat jump --------------------------------------------------------------
+{
+  const file = path.join(outDir, 'jump', 'report.html');
+  const html = fs.readFileSync(file, 'utf8');
+  const { page, errors, outside } = await open(file);
+  check(errors.length === 0, 'jump: no console errors' + (errors.length ? ': ' + errors.join(' | ') : ''));
+  await noExternalAddresses(page, html, 'jump');
+  const { t0, tf } = await page.evaluate(() => ({ t0: window.dynoptReport.anim.t0, tf: window.dynoptReport.anim.tf }));
+  await page.evaluate((t) => window.dynoptReport.anim.setTime(t), t0);
+  const a = await canvasState(page, 'view-sagittal');
+  await page.locator('.anim').screenshot({ path: path.join(outDir, 'jump_t0.png') });
+  await page.evaluate((t) => window.dynoptReport.anim.setTime(t), tf);
+  const b = await canvasState(page, 'view-sagittal');
+  const bf = await canvasState(page, 'view-frontal');
+  await page.locator('.anim').screenshot({ path: path.join(outDir, 'jump_t1.png') });
+  check(a.ink > 0.01 * a.pixels, 'jump: sagittal canvas is not blank (' + a.ink + ' drawn pixels)');
+  check(bf.ink > 0.005 * bf.pixels, 'jump: frontal canvas is not blank (' + bf.ink + ' drawn pixels)');
+  check(a.hash !== b.hash, 'jump: the body moves between t = ' + t0 + ' s and ' + tf + ' s');
+  const counts = await seriesCounts(page);
+  check(counts.grf_right >= 1 && counts.grf_left >= 1,
+    'jump: ground reaction force plots per foot (' + counts.grf_right + ', ' + counts.grf_left + ' series)');
+  for (const id of ['excitations', 'activations', 'muscle_forces'])
+    check(counts[id] === 18, 'jump: plot ' + id + ' has 18 series (' + counts[id] + ')');
+  const metrics = await page.evaluate(() => document.body.innerText.includes('jump_metrics.json'));
+  check(metrics, 'jump: the task metrics (jump_metrics.json) are shown');
+  check(outside.length === 0, 'jump: no request left the file' + (outside.length ? ': ' + outside.join(' ') : ''));
   await page.close();
 }
 
