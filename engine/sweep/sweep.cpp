@@ -130,8 +130,10 @@ pid_t launchPoint(const SweepConfig& cfg, const SweepPoint& p, const std::string
   std::vector<std::string> args = {exe, "run", cfg.task.path, "-o", p.dir};
   for (const auto& s : pointOverrides(cfg, p.index)) args.push_back("--set=" + s);
   if (!warm.empty()) {
-    // the warm start replaces any guess file of the task (file and result are exclusive)
+    // the warm start replaces any guess file of the task (file and result are exclusive) and
+    // any NLP point it names (that point is the task's, not the neighbour's)
     args.push_back("--set=problem.guess.file=\"\"");
+    args.push_back("--set=problem.guess.nlp_point=\"\"");
     args.push_back("--set=problem.guess.result=" + warm);
   }
   // the sweep's report writes the points' reports at the end, after their post-processing

@@ -5,8 +5,8 @@
 /// A sweep file names a task file and one or more *axes*, each a config key path with a list
 /// of values; the grid is their Cartesian product. The first axis is the *chain* axis: points
 /// along it are solved in order and each is warm-started from the solved neighbour before it
-/// (`problem.guess.result = <neighbour's result folder>`, clearing any `problem.guess.file` of the
-/// task, which then seeds only the first point of each chain). Chains (combinations of the other
+/// (`problem.guess.result = <neighbour's result folder>`, clearing any `problem.guess.file` and
+/// `problem.guess.nlp_point` of the task, which then seed only the first point of each chain). Chains (combinations of the other
 /// axes) are independent and run in parallel child processes (Ipopt 3.11 is not thread-safe),
 /// up to `jobs` at a time; under MPI (`mpirun -n K dynopt sweep ...`) rank r takes the chains
 /// c with c mod K = r and rank 0 gathers the table. Every point is an ordinary `dynopt run`
