@@ -3,7 +3,11 @@
 # jump task from its shipped guess REPEAT times and prints, per run, the solver status,
 # iterations, wall time and its split between NLP evaluations and Ipopt (from summary.json),
 # the apex height and the re-simulation's apex difference, then the medians.
-# Usage: scripts/bench_jump.sh [planar|3d|both] [REPEAT]      (default: planar 1)
+#   planar   configs/jump/squat_jump_planar.yaml from its shipped guess (the rollout: a cold start)
+#   3d       configs/jump/squat_jump.yaml from its shipped guess and NLP point (a warm start)
+#   3d-cold  the 3-D cold-start pipeline: dynopt jump guess (forward simulation), then the solve
+#            from it without the NLP point (the time printed is the solve's; the guess takes ~3 s)
+# Usage: scripts/bench_jump.sh [planar|3d|3d-cold|both] [REPEAT]      (default: planar 1)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 which=${1:-planar}
@@ -11,19 +15,25 @@ repeat=${2:-1}
 tasks=()
 case "$which" in
   planar) tasks=(configs/jump/squat_jump_planar.yaml) ;;
-  3d) tasks=(configs/jump/squat_jump.yaml) ;;
+  3d|3d-cold) tasks=(configs/jump/squat_jump.yaml) ;;
   both) tasks=(configs/jump/squat_jump_planar.yaml configs/jump/squat_jump.yaml) ;;
-  *) echo "usage: scripts/bench_jump.sh [planar|3d|both] [REPEAT]" >&2; exit 2 ;;
+  *) echo "usage: scripts/bench_jump.sh [planar|3d|3d-cold|both] [REPEAT]" >&2; exit 2 ;;
 esac
 [ -x build/dynopt ] || { echo "bench_jump: build/dynopt missing (scripts/setup.sh)" >&2; exit 2; }
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
+cold=()
+if [ "$which" = 3d-cold ]; then
+  build/dynopt jump guess configs/jump/squat_jump.yaml --step 0.0025 -o "$out/rollout.sto" \
+    2>/dev/null
+  cold=(--set "problem.guess.file=$out/rollout.sto" --set 'problem.guess.nlp_point=""')
+fi
 for t in "${tasks[@]}"; do
   walls=()
   for r in $(seq 1 "$repeat"); do
     d="$out/$(basename "$t" .yaml)_$r"
     build/dynopt run "$t" -o "$d" --set output.report=false --set solver.progress=false \
-      >/dev/null 2>"$d.log" || true
+      "${cold[@]}" >/dev/null 2>"$d.log" || true
     [ -f "$d/summary.json" ] || { echo "$t: run $r wrote no summary (see log)"; tail -3 "$d.log"; continue; }
     line=$(node -e '
       const s = require(process.argv[1]);

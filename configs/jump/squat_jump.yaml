@@ -36,10 +36,17 @@
 #   1. a forward simulation (not an optimisation) of the extensors ramped to full excitation
 #      from the start state until lift-off:
 #        dynopt jump guess squat_jump.yaml --step 0.0025 -o rollout.sto
-#   2. the task solved from it (converged in 932 iterations, 860 s on the 2-core machine
-#      shared with other jobs):
-#        dynopt run squat_jump.yaml --set problem.guess.file=rollout.sto -o R
-#   3. cp R/solution.sto squat_jump_guess.sto
+#   2. the task solved from it without the NLP point below (converged in 932 iterations, 860 s
+#      and 1078 s in two runs on the 2-core machine shared with other jobs; bit-identical
+#      solution.sto both times):
+#        dynopt run squat_jump.yaml --set problem.guess.file=rollout.sto \
+#          --set 'problem.guess.nlp_point=""' -o R
+#   3. cp R/solution.sto squat_jump_guess.sto; cp R/nlp_point.csv squat_jump_nlp_point.csv
+# The NLP point (Ipopt's final variables and multipliers of step 2) makes a run of this task a
+# warm start: it converges in 1 iteration (~5 s with the metrics). A changed task of the same
+# mesh (e.g. the effort weight doubled) still starts from it: 89 iterations, 161 s, against 678
+# iterations for the same change from the rollout. Another mesh (transcription.intervals) or
+# task layout cannot use it: the run says so and starts from the guess file alone.
 name: squat_jump
 plant:
   type: musculoskeletal
@@ -68,6 +75,7 @@ problem:
     - {from: "e/*_r", to: "e/*_l"}
   guess:
     file: squat_jump_guess.sto
+    nlp_point: squat_jump_nlp_point.csv
   costs:
     - {name: apex_height, type: endpoint_value, variable: com/apex_height, at: final,
        weight: -1.0}

@@ -245,6 +245,7 @@ void Study::loadWarmStart() {
   }
   warm_start_ = std::move(p.point);
   guess_source_ += " (warm start: variables and multipliers of " + g.nlp_point.path + ")";
+  log("dynopt: warm start from " + g.nlp_point.path + " (Ipopt's variables and multipliers)");
 }
 
 ProblemSize Study::size() const {

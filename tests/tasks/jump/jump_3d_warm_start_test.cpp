@@ -1,0 +1,45 @@
+// The 3-D squat jump (configs/jump/squat_jump.yaml) as a new user first runs it: from its
+// shipped guess and NLP point (dynopt's own converged solution with Ipopt's multipliers) the
+// run is a warm start that converges at once. The test fails when the task, the model or the
+// transcription changes so that the shipped point no longer matches the NLP or no longer solves
+// it: then regenerate both with the pipeline in the task file. (The cold-start pipeline itself
+// takes 15-20 min: scripts/bench_jump.sh 3d-cold.)
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/support/cli.hpp"
+#include "tests/support/test_files.hpp"
+
+namespace fs = std::filesystem;
+using dynopt::testing::runDynopt;
+using dynopt::testing::slurp;
+
+TEST(Jump3dWarmStart, ShippedGuessConvergesAtOnceWithThePapersHeightAndOrder) {
+  dynopt::testing::TempDir dir("jump_3d");
+  const fs::path task = fs::path(DYNOPT_SOURCE_DIR) / "configs" / "jump" / "squat_jump.yaml";
+  const auto r = runDynopt(dir.path, "run '" + task.string() + "' -o out "
+                                     "--set output.report=false --set solver.progress=false");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("warm start"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("nlp_point not used"), std::string::npos) << r.err;
+  const auto s = nlohmann::json::parse(slurp(dir.path / "out" / "summary.json"));
+  EXPECT_TRUE(s["converged"].get<bool>());
+  EXPECT_LE(s["iterations"].get<int>(), 3);
+  const auto m = nlohmann::json::parse(slurp(dir.path / "out" / "jump_metrics.json"));
+  const double h = m["jump_height_m"].get<double>(), v = m["takeoff_velocity_m_s"].get<double>();
+  std::printf("3-D jump: %d iterations, %.1f s; jump height %.3f m, take-off %.2f m/s, peak "
+              "vertical GRF %.0f N, fore-aft %.0f N\n",
+              s["iterations"].get<int>(), s["wall_seconds"].get<double>(), h, v,
+              m["peak_vertical_grf_N"].get<double>(), m["peak_fore_aft_grf_N"].get<double>());
+  // the bands that this solution meets (the peak forces are above theirs: see README)
+  EXPECT_GE(h, 0.32);
+  EXPECT_LE(h, 0.42);
+  EXPECT_GE(v, 2.0);
+  EXPECT_LE(v, 2.6);
+  EXPECT_TRUE(m["proximal_to_distal"].get<bool>());
+  EXPECT_DOUBLE_EQ(m["max_reserve_control"].get<double>(), 0.0);
+}
