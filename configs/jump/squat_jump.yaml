@@ -44,9 +44,12 @@
 #   3. cp R/solution.sto squat_jump_guess.sto; cp R/nlp_point.csv squat_jump_nlp_point.csv
 # The NLP point (Ipopt's final variables and multipliers of step 2) makes a run of this task a
 # warm start: it converges in 1 iteration (~5 s with the metrics). A changed task of the same
-# mesh (e.g. the effort weight doubled) still starts from it: 89 iterations, 161 s, against 678
-# iterations for the same change from the rollout. Another mesh (transcription.intervals) or
-# task layout cannot use it: the run says so and starts from the guess file alone.
+# mesh may start from it too, but then it is a start point, not a solution: with the effort
+# weight doubled, from the NLP point of another converged solve of this task (678 iterations
+# from a coarser rollout) Ipopt needed 89 iterations (161 s); from this file's point it was
+# still iterating after 223 iterations (killed at 955 s on the loaded machine). Another mesh
+# (transcription.intervals) or task layout cannot use it: the run says so and starts from the
+# guess file alone.
 name: squat_jump
 plant:
   type: musculoskeletal
