@@ -50,7 +50,14 @@ class ConfigNode {
 
   struct Entry;
 
-  ConfigNode() = default;
+  // Declared here, defaulted below where Entry is complete (std::vector<Entry> needs a complete
+  // Entry in its special members; clang instantiates them at the first use).
+  ConfigNode();
+  ConfigNode(const ConfigNode&);
+  ConfigNode(ConfigNode&&) noexcept;
+  ConfigNode& operator=(const ConfigNode&);
+  ConfigNode& operator=(ConfigNode&&) noexcept;
+  ~ConfigNode();
   static ConfigNode makeNull(SourceMark m = {});
   static ConfigNode makeScalar(std::string text, Style style = Style::Plain, SourceMark m = {});
   static ConfigNode makeMap(SourceMark m = {});
@@ -83,7 +90,7 @@ class ConfigNode {
   // --- sequences ---
   const std::vector<ConfigNode>& items() const { return items_; }
   std::vector<ConfigNode>& items() { return items_; }
-  void push(ConfigNode n) { items_.push_back(std::move(n)); }
+  void push(ConfigNode n);
 
   /// Structural equality (kinds, texts, keys, order); marks are ignored.
   bool sameAs(const ConfigNode& o) const;
@@ -102,6 +109,14 @@ struct ConfigNode::Entry {
   SourceMark key_mark;
   ConfigNode value;
 };
+
+inline ConfigNode::ConfigNode() = default;
+inline ConfigNode::ConfigNode(const ConfigNode&) = default;
+inline ConfigNode::ConfigNode(ConfigNode&&) noexcept = default;
+inline ConfigNode& ConfigNode::operator=(const ConfigNode&) = default;
+inline ConfigNode& ConfigNode::operator=(ConfigNode&&) noexcept = default;
+inline ConfigNode::~ConfigNode() = default;
+inline void ConfigNode::push(ConfigNode n) { items_.push_back(std::move(n)); }
 
 /// Converts a yaml-cpp node, labelling every mark with `file` and adding `line_offset` /
 /// `column_offset` to the (1-based) marks. Duplicate map keys, non-scalar keys and aliases of

@@ -117,17 +117,19 @@ void Study::buildProblem(const RegistrySet& reg) {
 
   ProblemBuilder b(plant_);
   b.setTime(c.problem.time.spec());
+  // the structured bindings are init-captured (clang 14 cannot capture them, C++20 P1091)
   const auto applyBounds = [&](const NamedList<Interval>& list, const std::string& key,
                                BoundsPart part) {
     for (const auto& [glob, iv] : list.items)
       located(m, joinPath("problem." + key, glob),
-              [&] { return b.setBounds(glob, iv.bounds(), part); });
+              [&, &glob = glob, &iv = iv] { return b.setBounds(glob, iv.bounds(), part); });
   };
   applyBounds(c.problem.bounds, "bounds", BoundsPart::All);
   applyBounds(c.problem.initial, "initial", BoundsPart::Initial);
   applyBounds(c.problem.final, "final", BoundsPart::Final);
   for (const auto& [glob, v] : c.problem.guess.values.items)
-    located(m, joinPath("problem.guess.values", glob), [&] { return b.setGuess(glob, v); });
+    located(m, joinPath("problem.guess.values", glob),
+            [&, &glob = glob, &v = v] { return b.setGuess(glob, v); });
   for (size_t i = 0; i < c.problem.tied_controls.size(); ++i) {  // after the bounds
     const TiedControlConfig& t = c.problem.tied_controls[i];
     const std::string at = indexPath("problem.tied_controls", i);
