@@ -16,6 +16,9 @@ std::string readText(const fs::path& file, const SourceMark& where, const std::s
   std::error_code ec;
   if (fs::is_directory(file, ec))
     failAt(where, path, what + "'" + file.string() + "' is a directory, not a file");
+  // a device or pipe (/dev/zero, /dev/stdin, a FIFO) would block or never end
+  if (fs::exists(file, ec) && !fs::is_regular_file(file, ec))
+    failAt(where, path, what + "'" + file.string() + "' is not a regular file");
   std::ifstream in(file, std::ios::binary);
   if (!in) {
     const std::string why = std::strerror(errno);

@@ -1,6 +1,7 @@
 // Strict YAML reading into typed configs: types, defaults, unknown keys with suggestions,
 // includes, --set overrides, marks in messages, and reader -> writer -> reader round trips.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -292,6 +293,18 @@ TEST(ConfigLoader, MissingIncludesAndCyclesAreErrors) {
               loadConfigFile(m4);
             }).find("list.yaml:1:1: an included fragment must be a map"),
             std::string::npos);
+}
+
+TEST(ConfigLoader, IncludeOfADeviceOrPipeIsAnErrorNotAHang) {
+  TempDir d;
+  const fs::path m = d.write("m.yaml", "count: 1\ninclude: /dev/zero\n");
+  EXPECT_NE(errorOf([&] { loadConfigFile(m); }).find("m.yaml:2:10: include: '/dev/zero' is not "
+                                                      "a regular file"),
+            std::string::npos);
+  const fs::path fifo = d.path / "fifo.yaml";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  const fs::path m2 = d.write("m2.yaml", "include: fifo.yaml\n");
+  EXPECT_NE(errorOf([&] { loadConfigFile(m2); }).find("is not a regular file"), std::string::npos);
 }
 
 TEST(ConfigLoader, OverridesReplaceAddAndIndex) {
