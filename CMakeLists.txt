@@ -26,6 +26,25 @@ endif()
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers)
 
+# --- sanitizer and fuzzing builds (off by default; each in its own build folder) --------------
+# DYNOPT_SANITIZE: everything with AddressSanitizer + UndefinedBehaviorSanitizer, any report
+# fatal (scripts/test.sh --sanitize, build-asan/, GCC). DYNOPT_FUZZ: the same instrumentation
+# plus libFuzzer's coverage, and the fuzz_<target> harnesses (tests/fuzz/, scripts/fuzz.sh,
+# build-fuzz/, clang only); tests and benchmarks are then not needed.
+option(DYNOPT_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(DYNOPT_FUZZ "Build the libFuzzer harnesses fuzz_<target> (clang)" OFF)
+if(DYNOPT_SANITIZE OR DYNOPT_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(DYNOPT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "DYNOPT_FUZZ needs clang (libFuzzer): CXX=clang++-14 cmake ...")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # --- libraries --------------------------------------------------------------------------------
 # Every sub-folder of engine/, bodies/, tasks/ and speech/ that holds .cpp files is a static
 # library dynopt_<module>_<sub>, and app/ (without main.cpp) is dynopt_app. Each library links
@@ -176,6 +195,16 @@ if(DYNOPT_BUILD_TESTS)
     COMMAND ${PROJECT_SOURCE_DIR}/tests/browser/report_browser_test.sh $<TARGET_FILE:dynopt>
             ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/report_browser)
   set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+endif()
+
+if(DYNOPT_FUZZ)
+  # one libFuzzer executable per input format (app/fuzz_inputs.hpp)
+  foreach(_t task model osim guess sweep)
+    add_executable(fuzz_${_t} ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_target.cpp)
+    target_compile_definitions(fuzz_${_t} PRIVATE DYNOPT_FUZZ_TARGET="${_t}")
+    target_link_libraries(fuzz_${_t} PRIVATE dynopt_app)
+    target_link_options(fuzz_${_t} PRIVATE -fsanitize=fuzzer)
+  endforeach()
 endif()
 
 if(DYNOPT_BUILD_BENCHMARKS)
