@@ -1,5 +1,6 @@
 #include "app/fuzz_inputs.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <sstream>
@@ -157,13 +158,22 @@ void feedSweep(std::string_view data, const fs::path& dir) {
   const fs::path file = writeFile(dir, "sweep.yaml", data);
   const SweepConfig cfg = loadSweepConfig(file.string(), {});
   (void)sweepChains(cfg);
+  // corners of the grid as `dynopt check` visits them (an axis of one value has one end), at
+  // most 16 (check visits all 2^axes; the reading of the task is the same for each)
   const size_t na = cfg.axes.size();
-  if (na > 16) return;  // 2^na corners; the reading itself was the test
-  for (size_t corner = 0; corner < (size_t{1} << na); ++corner) {
+  int visited = 0;
+  for (size_t corner = 0; corner < (size_t{1} << std::min<size_t>(na, 20)) && visited < 16;
+       ++corner) {
     std::vector<int> index(na);
-    for (size_t a = 0; a < na; ++a)
-      index[a] = ((corner >> a) & 1u) ? static_cast<int>(cfg.axes[a].values.size()) - 1 : 0;
+    bool duplicate = false;
+    for (size_t a = 0; a < na; ++a) {
+      const bool last = a < 20 && ((corner >> a) & 1u);
+      if (last && cfg.axes[a].values.size() == 1) duplicate = true;
+      index[a] = last ? static_cast<int>(cfg.axes[a].values.size()) - 1 : 0;
+    }
+    if (duplicate) continue;
     (void)loadTask(cfg.task, pointOverrides(cfg, index), registries());
+    ++visited;
   }
 }
 

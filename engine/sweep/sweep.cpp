@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <system_error>
 #include <thread>
 
 #include "engine/core/error.hpp"
@@ -36,6 +37,13 @@ using nlohmann::json;
 namespace dynopt {
 
 namespace {
+
+/// fs::exists without throwing: a path the system refuses (name too long, a loop) counts as
+/// absent (the callers then report it as bad input or create it, which fails with a message).
+bool existsNoThrow(const fs::path& p) {
+  std::error_code ec;
+  return fs::exists(p, ec);
+}
 
 std::string where(const std::string& file, const YAML::Node& n, const std::string& key) {
   const auto m = n.Mark();
@@ -76,7 +84,7 @@ bool launchedUnderMpi() {
 /// Finished = has a summary.json whose status is not "interrupted".
 bool pointFinished(const std::string& dir, json* out = nullptr) {
   const fs::path p = fs::path(dir) / "summary.json";
-  if (!fs::exists(p)) return false;
+  if (!existsNoThrow(p)) return false;
   try {
     std::ifstream in(p);
     json j = json::parse(in);
@@ -138,7 +146,10 @@ std::string pointName(const SweepConfig& cfg, const std::vector<int>& idx) {
 SweepConfig loadSweepConfig(const std::string& path, const std::vector<std::string>& overrides) {
   SweepConfig cfg;
   cfg.file = path;
-  if (!fs::exists(path)) throw InputError(path + ": file not found");
+  // the error_code forms: a name the system refuses (too long, a loop) is bad input, not a throw
+  std::error_code ec;
+  if (!fs::exists(path, ec))
+    throw InputError(path + (ec ? ": cannot read (" + ec.message() + ")" : ": file not found"));
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -152,8 +163,10 @@ SweepConfig loadSweepConfig(const std::string& path, const std::vector<std::stri
   const fs::path base = fs::path(path).parent_path();
   cfg.task = scalar(path, root["task"], "task");
   if (fs::path(cfg.task).is_relative()) cfg.task = (base / cfg.task).lexically_normal().string();
-  if (!fs::exists(cfg.task))
-    throw InputError(where(path, root["task"], "task") + "file not found: " + cfg.task);
+  if (!fs::exists(cfg.task, ec))
+    throw InputError(where(path, root["task"], "task") +
+                     (ec ? "cannot read " + cfg.task + " (" + ec.message() + ")"
+                         : "file not found: " + cfg.task));
   cfg.output = root["output"] ? scalar(path, root["output"], "output")
                               : "results/" + fs::path(path).stem().string();
   if (root["jobs"]) {
@@ -208,6 +221,12 @@ SweepConfig loadSweepConfig(const std::string& path, const std::vector<std::stri
     }
     cfg.axes.push_back(std::move(ax));
   }
+  size_t points = 1;  // (the product stops at the limit, so it cannot overflow)
+  for (const auto& ax : cfg.axes) points = std::min(points * ax.values.size(), kMaxSweepPoints + 1);
+  if (points > kMaxSweepPoints)
+    throw InputError(where(path, axes, "axes") + "the grid has more than " +
+                     std::to_string(kMaxSweepPoints) +
+                     " points (the product of the axes' lengths; each point is one solve)");
   if (root["set"]) {
     if (!root["set"].IsMap()) throw InputError(where(path, root["set"], "set") + "expected a mapping");
     for (const auto& kv : root["set"])
@@ -375,7 +394,8 @@ void preflight(const SweepConfig& cfg, const std::string& exe) {
 
 /// True when the point has a post command to run (its `creates` file is missing).
 bool needsPost(const SweepConfig& cfg, const SweepPoint& p) {
-  return !cfg.post.empty() && !fs::exists(fs::path(p.dir) / cfg.post.creates);
+  std::error_code ec;
+  return !cfg.post.empty() && !fs::exists(fs::path(p.dir) / cfg.post.creates, ec);
 }
 
 pid_t launchPost(const SweepConfig& cfg, const SweepPoint& p, const std::string& exe) {
@@ -452,7 +472,7 @@ int runChains(const SweepConfig& cfg, const std::vector<std::vector<SweepPoint>>
         continue;
       }
       // a stale folder of an interrupted point is moved away so the rerun can write it
-      if (fs::exists(p.dir)) {
+      if (existsNoThrow(p.dir)) {
         std::error_code ec;
         fs::remove_all(p.dir, ec);
       }
@@ -730,7 +750,7 @@ int runSweep(const SweepConfig& cfg, const std::string& exe, bool) {
         const json part = json::parse(all.substr(offs[r], lens[r]));
         for (const auto& e : part) {
           const fs::path d = e["dir"].get<std::string>();
-          if (!fs::exists(d / "summary.json")) {
+          if (!existsNoThrow(d / "summary.json")) {
             fs::create_directories(d);
             std::ofstream(d / "summary.json") << e["summary"].dump(2) << "\n";
           }

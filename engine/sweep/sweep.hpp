@@ -25,6 +25,7 @@
 /// `creates` file, so a resumed sweep post-processes only the points that lack it. A metric or
 /// plot path is a dot path into the point's summary.json, or `FILE:dot.path` into another JSON
 /// file of the point folder (e.g. `speech_metrics.json:energy.per_cycle_J`).
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -72,8 +73,12 @@ struct SweepConfig {
   bool report = true;
 };
 
-/// Reads a sweep file strictly (unknown keys, wrong types, empty axes -> InputError with
-/// file:line:col).
+/// Largest grid a sweep file may describe (points = product of the axes' lengths). Each point is
+/// a whole solve; a larger grid is almost surely a mistake, and listing it would take long.
+inline constexpr size_t kMaxSweepPoints = 10000;
+
+/// Reads a sweep file strictly (unknown keys, wrong types, empty axes, a grid larger than
+/// kMaxSweepPoints -> InputError with file:line:col).
 SweepConfig loadSweepConfig(const std::string& path, const std::vector<std::string>& overrides);
 
 /// One grid point: indices along each axis and its result folder.

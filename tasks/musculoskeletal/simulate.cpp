@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
+#include <system_error>
 
 #include "bodies/models/model_summary.hpp"
 #include "engine/config/config_io.hpp"
@@ -256,7 +257,8 @@ SimulationResult simulate(const MusculoskeletalSetup& setup, const Eigen::Vector
 
 SimulationRun simulateModelFile(const SimulationRequest& q,
                                 const std::function<void(const std::string&)>& log) {
-  if (!fs::exists(q.model_file)) throw InputError(q.model_file + ": no such model file");
+  std::error_code ec;  // (a name the system refuses is bad input too, not a throw)
+  if (!fs::exists(q.model_file, ec)) throw InputError(q.model_file + ": no such model file");
   if (!isModelFile(q.model_file))
     throw InputError(q.model_file + ": not a model file (no top-level 'bodies' key)");
   SimulationRun run;

@@ -96,3 +96,35 @@ TEST(SweepChains, BadChainFromIsAnInputErrorWithItsLine) {
     EXPECT_NE(std::string(e.what()).find("first (chain) axis"), std::string::npos) << e.what();
   }
 }
+
+TEST(SweepChains, GridsBeyondTheLimitAndUnreadableTaskNamesAreInputErrors) {
+  // 100 x 100 points is the largest grid; 100 x 101 is refused at the axes key (line 2)
+  auto values = [](int n) {
+    std::string v = "[";
+    for (int i = 0; i < n; ++i) v += std::to_string(i) + (i + 1 < n ? ", " : "]");
+    return v;
+  };
+  SweepFile ok("task: t.yaml\naxes:\n  - {key: a, values: " + values(100) +
+               "}\n  - {key: b, values: " + values(100) + "}\n");
+  EXPECT_EQ(dynopt::sweepChains(dynopt::loadSweepConfig(ok.path.string(), {})).size(), 100u);
+  SweepFile big("task: t.yaml\naxes:\n  - {key: a, values: " + values(100) +
+                "}\n  - {key: b, values: " + values(101) + "}\n");
+  try {
+    dynopt::loadSweepConfig(big.path.string(), {});
+    FAIL() << "accepted a grid of 10100 points";
+  } catch (const dynopt::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(":3:3: axes: the grid has more than 10000 points"),
+              std::string::npos)
+        << e.what();
+  }
+  // a task name longer than the system allows (ENAMETOOLONG) is bad input, not a throw of
+  // std::filesystem_error (which was an internal error, exit 1; found by fuzz_sweep)
+  SweepFile longname("task: " + std::string(300, 't') +
+                     ".yaml\naxes:\n  - {key: a, values: [1]}\n");
+  try {
+    dynopt::loadSweepConfig(longname.path.string(), {});
+    FAIL() << "accepted a task name of 305 characters";
+  } catch (const dynopt::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("task: cannot read"), std::string::npos) << e.what();
+  }
+}
