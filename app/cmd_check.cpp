@@ -79,15 +79,7 @@ int checkSweep(const TaskArgs& t) {
               << a.values.size() << " values, " << a.values.front() << " .. " << a.values.back()
               << "\n";
   int checked = 0;
-  for (size_t corner = 0; corner < (size_t{1} << na); ++corner) {
-    std::vector<int> index(na);
-    bool duplicate = false;
-    for (size_t a = 0; a < na; ++a) {
-      const bool last = (corner >> a) & 1u;
-      if (last && cfg.axes[a].values.size() == 1) duplicate = true;
-      index[a] = last ? static_cast<int>(cfg.axes[a].values.size()) - 1 : 0;
-    }
-    if (duplicate) continue;
+  for (const std::vector<int>& index : sweepCorners(cfg)) {
     const LoadedTask task = loadTask(cfg.task, pointOverrides(cfg, index), reg);
     Study study(task, reg);  // builds plant, problem and transcription
     ++checked;

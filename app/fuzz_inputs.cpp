@@ -158,22 +158,12 @@ void feedSweep(std::string_view data, const fs::path& dir) {
   const fs::path file = writeFile(dir, "sweep.yaml", data);
   const SweepConfig cfg = loadSweepConfig(file.string(), {});
   (void)sweepChains(cfg);
-  // corners of the grid as `dynopt check` visits them (an axis of one value has one end), at
-  // most 16 (check visits all 2^axes; the reading of the task is the same for each)
-  const size_t na = cfg.axes.size();
+  // the corners of the grid, as `dynopt check` visits them, at most 16 (check visits all; the
+  // reading of the task is the same for each)
   int visited = 0;
-  for (size_t corner = 0; corner < (size_t{1} << std::min<size_t>(na, 20)) && visited < 16;
-       ++corner) {
-    std::vector<int> index(na);
-    bool duplicate = false;
-    for (size_t a = 0; a < na; ++a) {
-      const bool last = a < 20 && ((corner >> a) & 1u);
-      if (last && cfg.axes[a].values.size() == 1) duplicate = true;
-      index[a] = last ? static_cast<int>(cfg.axes[a].values.size()) - 1 : 0;
-    }
-    if (duplicate) continue;
+  for (const std::vector<int>& index : sweepCorners(cfg)) {
+    if (++visited > 16) break;
     (void)loadTask(cfg.task, pointOverrides(cfg, index), registries());
-    ++visited;
   }
 }
 

@@ -306,6 +306,23 @@ std::vector<std::vector<SweepPoint>> sweepChains(const SweepConfig& cfg) {
   return chains;
 }
 
+std::vector<std::vector<int>> sweepCorners(const SweepConfig& cfg) {
+  // only the axes with two or more values double the corners (looping over 2^axes instead
+  // hung on 40 one-value axes, found by fuzz_sweep)
+  std::vector<size_t> multi;
+  for (size_t a = 0; a < cfg.axes.size(); ++a)
+    if (cfg.axes[a].values.size() > 1) multi.push_back(a);
+  std::vector<std::vector<int>> corners;
+  for (size_t corner = 0; corner < (size_t{1} << multi.size()); ++corner) {
+    std::vector<int> index(cfg.axes.size(), 0);
+    for (size_t k = 0; k < multi.size(); ++k)
+      if ((corner >> k) & 1u)
+        index[multi[k]] = static_cast<int>(cfg.axes[multi[k]].values.size()) - 1;
+    corners.push_back(std::move(index));
+  }
+  return corners;
+}
+
 std::vector<std::string> pointOverrides(const SweepConfig& cfg, const std::vector<int>& index) {
   std::vector<std::string> sets;
   for (size_t a = 0; a < cfg.axes.size(); ++a) {

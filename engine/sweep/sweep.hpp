@@ -88,6 +88,10 @@ struct SweepPoint {
 };
 /// The `key=value` overrides a point's run gets (axis values, reciprocal applied, then `set`).
 std::vector<std::string> pointOverrides(const SweepConfig& cfg, const std::vector<int>& index);
+/// The corners of the grid (first or last value of each axis; an axis of one value has one),
+/// each as indices along the axes: 2^m of them for m axes with more than one value (m <= 13
+/// within kMaxSweepPoints).
+std::vector<std::vector<int>> sweepCorners(const SweepConfig& cfg);
 /// Grid points in chain order (chain-axis index fastest within a chain).
 std::vector<std::vector<SweepPoint>> sweepChains(const SweepConfig& cfg);
 

@@ -128,3 +128,19 @@ TEST(SweepChains, GridsBeyondTheLimitAndUnreadableTaskNamesAreInputErrors) {
     EXPECT_NE(std::string(e.what()).find("task: cannot read"), std::string::npos) << e.what();
   }
 }
+
+TEST(SweepChains, CornersDoubleOnlyForAxesWithMoreThanOneValue) {
+  // 40 one-value axes are one corner (looping over 2^40 corners hung dynopt check)
+  std::string many = "task: t.yaml\naxes:\n";
+  for (int i = 0; i < 40; ++i) many += "  - {key: k" + std::to_string(i) + ", values: [1]}\n";
+  SweepFile one(many);
+  const auto c1 = dynopt::sweepCorners(dynopt::loadSweepConfig(one.path.string(), {}));
+  ASSERT_EQ(c1.size(), 1u);
+  EXPECT_EQ(c1[0], std::vector<int>(40, 0));
+  SweepFile three("task: t.yaml\naxes:\n  - {key: a, values: [1, 2]}\n  - {key: b, values: [1]}\n"
+                  "  - {key: c, values: [1, 2, 3]}\n");
+  const auto c3 = dynopt::sweepCorners(dynopt::loadSweepConfig(three.path.string(), {}));
+  const std::set<std::vector<int>> got(c3.begin(), c3.end());
+  EXPECT_EQ(c3.size(), 4u);
+  EXPECT_EQ(got, (std::set<std::vector<int>>{{0, 0, 0}, {1, 0, 0}, {0, 0, 2}, {1, 0, 2}}));
+}
