@@ -4,7 +4,10 @@
 #   scripts/test.sh                     Release build in ./build, every test
 #   scripts/test.sh --sanitize [ARGS]   GCC with -fsanitize=address,undefined (any report is
 #                                       fatal, LeakSanitizer on) in ./build-asan, -O2 -g; every
-#                                       test, or the CTest ARGS given (e.g. -L fast, -E walk)
+#                                       test, or the CTest ARGS given (e.g. -L engine, -E Jump)
+#   SANITIZE_TARGETS="a b" scripts/test.sh --sanitize -L engine
+#                                       builds only those targets (tests are labelled by
+#                                       module: engine, bodies, tasks, speech, app)
 #
 # Sanitizer options: scripts/sanitizers/asan.supp and ubsan.supp, lsan.supp (every suppression
 # with its reason; empty today); ASAN_OPTIONS, UBSAN_OPTIONS and LSAN_OPTIONS set here.
@@ -22,7 +25,9 @@ if [ "${1:-}" = "--sanitize" ]; then
   command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDYNOPT_SANITIZE=ON \
     -DDYNOPT_BUILD_BENCHMARKS=OFF "${launcher[@]}" >/dev/null
-  cmake --build build-asan -j"$(nproc)"
+  targets=()
+  for t in ${SANITIZE_TARGETS:-}; do targets+=(--target "$t"); done
+  cmake --build build-asan -j"$(nproc)" "${targets[@]}"
   cd build-asan && ctest --output-on-failure -j"$(nproc)" "$@"
   exit
 fi
