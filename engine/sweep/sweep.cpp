@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <system_error>
 #include <thread>
 
 #include "engine/config/config_loader.hpp"
@@ -40,6 +41,13 @@ namespace dynopt {
 
 namespace {
 
+/// fs::exists without throwing: a path the system refuses (name too long, a loop) counts as
+/// absent (the callers then report it as bad input or create it, which fails with a message).
+bool existsNoThrow(const fs::path& p) {
+  std::error_code ec;
+  return fs::exists(p, ec);
+}
+
 volatile sig_atomic_t g_interrupted = 0;
 void onSigint(int) { g_interrupted = 1; }
 
@@ -51,7 +59,7 @@ bool launchedUnderMpi() {
 /// Finished = has a summary.json whose status is not "interrupted".
 bool pointFinished(const std::string& dir, json* out = nullptr) {
   const fs::path p = fs::path(dir) / "summary.json";
-  if (!fs::exists(p)) return false;
+  if (!existsNoThrow(p)) return false;
   try {
     std::ifstream in(p);
     json j = json::parse(in);
@@ -174,7 +182,8 @@ void preflight(const SweepConfig& cfg, const std::string& exe) {
 
 /// True when the point has a post command to run (its `creates` file is missing).
 bool needsPost(const SweepConfig& cfg, const SweepPoint& p) {
-  return !cfg.post.empty() && !fs::exists(fs::path(p.dir) / cfg.post.creates);
+  std::error_code ec;
+  return !cfg.post.empty() && !fs::exists(fs::path(p.dir) / cfg.post.creates, ec);
 }
 
 pid_t launchPost(const SweepConfig& cfg, const SweepPoint& p, const std::string& exe) {
@@ -251,7 +260,7 @@ int runChains(const SweepConfig& cfg, const std::vector<std::vector<SweepPoint>>
         continue;
       }
       // a stale folder of an interrupted point is moved away so the rerun can write it
-      if (fs::exists(p.dir)) {
+      if (existsNoThrow(p.dir)) {
         std::error_code ec;
         fs::remove_all(p.dir, ec);
       }
@@ -529,7 +538,7 @@ int runSweep(const SweepConfig& cfg, const std::string& exe, bool) {
         const json part = json::parse(all.substr(offs[r], lens[r]));
         for (const auto& e : part) {
           const fs::path d = e["dir"].get<std::string>();
-          if (!fs::exists(d / "summary.json")) {
+          if (!existsNoThrow(d / "summary.json")) {
             fs::create_directories(d);
             std::ofstream(d / "summary.json") << e["summary"].dump(2) << "\n";
           }

@@ -27,6 +27,7 @@
 /// file of the point folder (e.g. `speech_metrics.json:energy.per_cycle_J`).
 #include <array>
 #include <optional>
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -138,9 +139,13 @@ struct SweepConfig {
   std::vector<std::string> overrides;   ///< the command line's --set, after `set`
 };
 
+/// Largest grid a sweep file may describe (points = product of the axes' lengths). Each point is
+/// a whole solve; a larger grid is almost surely a mistake, and listing it would take long.
+inline constexpr size_t kMaxSweepPoints = 10000;
+
 /// Reads a sweep file (includes allowed) strictly with the config reader: unknown keys, wrong
-/// types, empty axes, a missing task file -> ConfigError with FILE:LINE:COL. `overrides` are
-/// the command line's --set for every point.
+/// types, empty axes, a missing task file, a grid larger than kMaxSweepPoints -> ConfigError
+/// with FILE:LINE:COL. `overrides` are the command line's --set for every point.
 SweepConfig loadSweepConfig(const std::string& path, const std::vector<std::string>& overrides);
 
 /// One grid point: indices along each axis and its result folder.
@@ -150,6 +155,10 @@ struct SweepPoint {
 };
 /// The `key=value` overrides a point's run gets (axis values, reciprocal applied, then `set`).
 std::vector<std::string> pointOverrides(const SweepConfig& cfg, const std::vector<int>& index);
+/// The corners of the grid (first or last value of each axis; an axis of one value has one),
+/// each as indices along the axes: 2^m of them for m axes with more than one value (m <= 13
+/// within kMaxSweepPoints).
+std::vector<std::vector<int>> sweepCorners(const SweepConfig& cfg);
 /// Grid points in chain order (chain-axis index fastest within a chain).
 std::vector<std::vector<SweepPoint>> sweepChains(const SweepConfig& cfg);
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <system_error>
 
 #include "engine/config/config_loader.hpp"
 #include "engine/core/error.hpp"
@@ -57,11 +58,22 @@ void SweepPost::validate(const ConfigChecker& c) const {
 
 void SweepConfig::validate(const ConfigChecker& c) const {
   if (axes.empty()) c.fail("axes", "expected a non-empty list");
-  if (!fs::exists(task.path)) c.fail("task", "file not found: " + task.path);
+  size_t points = 1;  // (the product stops at the limit, so it cannot overflow)
+  for (const auto& ax : axes) points = std::min(points * ax.values.size(), kMaxSweepPoints + 1);
+  if (points > kMaxSweepPoints)
+    c.fail("axes", "the grid has more than " + std::to_string(kMaxSweepPoints) +
+                       " points (the product of the axes' lengths; each point is one solve)");
+  // the error_code form: a name the system refuses (too long, a loop) is bad input, not a throw
+  std::error_code ec;
+  if (!fs::exists(task.path, ec))
+    c.fail("task", ec ? "cannot read " + task.path + " (" + ec.message() + ")"
+                      : "file not found: " + task.path);
 }
 
 SweepConfig loadSweepConfig(const std::string& path, const std::vector<std::string>& overrides) {
-  if (!fs::exists(path)) throw InputError(path + ": file not found");
+  std::error_code ec;
+  if (!fs::exists(path, ec))
+    throw InputError(path + (ec ? ": cannot read (" + ec.message() + ")" : ": file not found"));
   const ConfigNode root = loadConfigFile(path);
   ReadContext ctx;
   SweepConfig cfg = readConfig<SweepConfig>(root, ctx);
@@ -107,6 +119,23 @@ std::vector<std::vector<SweepPoint>> sweepChains(const SweepConfig& cfg) {
     if (a >= na) break;
   }
   return chains;
+}
+
+std::vector<std::vector<int>> sweepCorners(const SweepConfig& cfg) {
+  // only the axes with two or more values double the corners (looping over 2^axes instead
+  // hung on 40 one-value axes, found by fuzz_sweep)
+  std::vector<size_t> multi;
+  for (size_t a = 0; a < cfg.axes.size(); ++a)
+    if (cfg.axes[a].values.size() > 1) multi.push_back(a);
+  std::vector<std::vector<int>> corners;
+  for (size_t corner = 0; corner < (size_t{1} << multi.size()); ++corner) {
+    std::vector<int> index(cfg.axes.size(), 0);
+    for (size_t k = 0; k < multi.size(); ++k)
+      if ((corner >> k) & 1u)
+        index[multi[k]] = static_cast<int>(cfg.axes[multi[k]].values.size()) - 1;
+    corners.push_back(std::move(index));
+  }
+  return corners;
 }
 
 std::vector<std::string> pointOverrides(const SweepConfig& cfg, const std::vector<int>& index) {

@@ -157,4 +157,51 @@ TEST(SweepFileReader, IncludesDefaultsAndDerivedFields) {
   const std::vector<std::string> expected = {"problem.time.final=4", "solver.tol=1e-8",
                                              "solver.max_iterations=5"};
   EXPECT_EQ(sets, expected);
+TEST(SweepChains, GridsBeyondTheLimitAndUnreadableTaskNamesAreInputErrors) {
+  // 100 x 100 points is the largest grid; 100 x 101 is refused at the axes key (line 2)
+  auto values = [](int n) {
+    std::string v = "[";
+    for (int i = 0; i < n; ++i) v += std::to_string(i) + (i + 1 < n ? ", " : "]");
+    return v;
+  };
+  SweepFile ok("task: t.yaml\naxes:\n  - {key: a, values: " + values(100) +
+               "}\n  - {key: b, values: " + values(100) + "}\n");
+  EXPECT_EQ(dynopt::sweepChains(dynopt::loadSweepConfig(ok.path.string(), {})).size(), 100u);
+  SweepFile big("task: t.yaml\naxes:\n  - {key: a, values: " + values(100) +
+                "}\n  - {key: b, values: " + values(101) + "}\n");
+  try {
+    dynopt::loadSweepConfig(big.path.string(), {});
+    FAIL() << "accepted a grid of 10100 points";
+  } catch (const dynopt::InputError& e) {
+    // (marked at the axes key: the whole grid is too large, not one axis)
+    EXPECT_NE(std::string(e.what()).find(":2:1: axes: the grid has more than 10000 points"),
+              std::string::npos)
+        << e.what();
+  }
+  // a task name longer than the system allows (ENAMETOOLONG) is bad input, not a throw of
+  // std::filesystem_error (which was an internal error, exit 1; found by fuzz_sweep)
+  SweepFile longname("task: " + std::string(300, 't') +
+                     ".yaml\naxes:\n  - {key: a, values: [1]}\n");
+  try {
+    dynopt::loadSweepConfig(longname.path.string(), {});
+    FAIL() << "accepted a task name of 305 characters";
+  } catch (const dynopt::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("task: cannot read"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SweepChains, CornersDoubleOnlyForAxesWithMoreThanOneValue) {
+  // 40 one-value axes are one corner (looping over 2^40 corners hung dynopt check)
+  std::string many = "task: t.yaml\naxes:\n";
+  for (int i = 0; i < 40; ++i) many += "  - {key: k" + std::to_string(i) + ", values: [1]}\n";
+  SweepFile one(many);
+  const auto c1 = dynopt::sweepCorners(dynopt::loadSweepConfig(one.path.string(), {}));
+  ASSERT_EQ(c1.size(), 1u);
+  EXPECT_EQ(c1[0], std::vector<int>(40, 0));
+  SweepFile three("task: t.yaml\naxes:\n  - {key: a, values: [1, 2]}\n  - {key: b, values: [1]}\n"
+                  "  - {key: c, values: [1, 2, 3]}\n");
+  const auto c3 = dynopt::sweepCorners(dynopt::loadSweepConfig(three.path.string(), {}));
+  const std::set<std::vector<int>> got(c3.begin(), c3.end());
+  EXPECT_EQ(c3.size(), 4u);
+  EXPECT_EQ(got, (std::set<std::vector<int>>{{0, 0, 0}, {1, 0, 0}, {0, 0, 2}, {1, 0, 2}}));
 }
