@@ -163,7 +163,7 @@ void feedSweep(std::string_view data, const fs::path& dir) {
   int visited = 0;
   for (const std::vector<int>& index : sweepCorners(cfg)) {
     if (++visited > 16) break;
-    (void)loadTask(cfg.task, pointOverrides(cfg, index), registries());
+    (void)loadTask(cfg.task.path, pointOverrides(cfg, index), registries());
   }
 }
 
