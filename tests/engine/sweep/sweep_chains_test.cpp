@@ -157,6 +157,8 @@ TEST(SweepFileReader, IncludesDefaultsAndDerivedFields) {
   const std::vector<std::string> expected = {"problem.time.final=4", "solver.tol=1e-8",
                                              "solver.max_iterations=5"};
   EXPECT_EQ(sets, expected);
+}
+
 TEST(SweepChains, GridsBeyondTheLimitAndUnreadableTaskNamesAreInputErrors) {
   // 100 x 100 points is the largest grid; 100 x 101 is refused at the axes key (line 2)
   auto values = [](int n) {
