@@ -88,6 +88,9 @@ std::string modelDifference(const ModelDescription& a, const ModelDescription& b
     D.eq(p + ".tendon_strain_at_max_force", u.tendon_strain_at_max_force,
          v.tendon_strain_at_max_force);
     D.eq(p + ".shift_tendon_curve", u.shift_tendon_curve, v.shift_tendon_curve);
+    D.eq(p + ".passive_strain_at_max_force", u.passive_strain_at_max_force,
+         v.passive_strain_at_max_force);
+    D.eq(p + ".passive_force_scale", u.passive_force_scale, v.passive_force_scale);
     D.eq(p + ".fiber_damping", u.fiber_damping, v.fiber_damping);
     D.eq(p + ".activation_time_constant", u.activation_time_constant, v.activation_time_constant);
     D.eq(p + ".deactivation_time_constant", u.deactivation_time_constant,

@@ -285,6 +285,14 @@ struct MuscleParamsCfg {
     v("tendon_strain_at_max_force", p.tendon_strain_at_max_force, "-",
       "tendon strain at F0", {.min = 0.0, .min_exclusive = true});
     v("shift_tendon_curve", p.shift_tendon_curve, "-", "apply the tendon curve shift");
+    v("passive_strain_at_max_force", p.passive_strain_at_max_force, "-",
+      "fibre strain (l/l_opt - 1, dimensionless) at which the passive fibre force reaches "
+      "passive_force_scale x F0 (De Groote 2016: 0.6; larger = more compliant)",
+      {.min = 0.0, .min_exclusive = true});
+    v("passive_force_scale", p.passive_force_scale, "-",
+      "scale of the passive fibre force and stiffness at every length (dimensionless; "
+      "1 = De Groote 2016, 0 = no passive fibre force)",
+      {.min = 0.0});
     v("fiber_damping", p.fiber_damping, "-", "fibre damping (F0 per normalised velocity)",
       {.min = 0.0});
     v("activation_time_constant", p.activation_time_constant, "s", "tau_a",

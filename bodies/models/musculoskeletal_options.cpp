@@ -38,6 +38,11 @@ void MusculoskeletalPlantOptions::validate(const ConfigChecker& c) const {
   for (size_t k = 0; k < rigid_tendons.size(); ++k)
     if (rigid_tendons[k].empty())
       c.fail("rigid_tendons[" + std::to_string(k) + "]", "must not be empty");
+  for (size_t k = 0; k < passive_scaling.muscles.size(); ++k)
+    if (passive_scaling.muscles[k].empty())
+      c.fail("passive_scaling.muscles[" + std::to_string(k) + "]", "must not be empty");
+  if (passive_scaling.muscles.empty() && passive_scaling.factor != 1.0)
+    c.fail("passive_scaling.factor", "scales no muscle: passive_scaling.muscles is empty");
   // (the default value is allowed: config.resolved.yaml writes every key and must read back)
   if (c.given("acceleration_bound") && !implicit_multibody &&
       acceleration_bound != MusculoskeletalPlantOptions{}.acceleration_bound)

@@ -51,6 +51,24 @@ namespace dynopt::bodies {
 /// \throws InputError "metabolic model 'NAME': expected bhargava2004 or umberger2003"
 MetabolicModel metabolicModelNamed(const std::string& name);
 
+/// `passive_scaling`: the passive fibre force of some muscles scaled by one factor, on top of
+/// the model file's `passive_force_scale` (so a task or a sweep can vary, e.g., the closers'
+/// passive stiffness without a copy of the model).
+struct PassiveScalingOptions {
+  std::vector<std::string> muscles;  ///< muscle names or globs
+  double factor = 1.0;               ///< multiplies their passive force (-)
+
+  template <class V>
+  void visit(V& v) {
+    v("muscles", muscles, "-", "muscle names or globs whose passive fibre force is scaled");
+    v("factor", factor, "-",
+      "multiplier of their passive fibre force and passive stiffness at every fibre length "
+      "(dimensionless, >= 0; multiplies the model file's passive_force_scale)",
+      {.min = 0.0});
+  }
+  bool operator==(const PassiveScalingOptions&) const = default;
+};
+
 struct MusculoskeletalPlantOptions {
   /// Coordinates (globs) that get a reserve actuator control tau/<coordinate>.
   std::vector<std::string> reserve_coordinates;
@@ -64,6 +82,8 @@ struct MusculoskeletalPlantOptions {
   /// Muscles (names or globs) modelled with a rigid tendon (no ft/ state); the others keep the
   /// elastic tendon and its tendon-force state.
   std::vector<std::string> rigid_tendons;
+  /// Passive fibre force of the matched muscles scaled (default: none).
+  PassiveScalingOptions passive_scaling;
 
   template <class V>
   void visit(V& v) {
@@ -90,6 +110,9 @@ struct MusculoskeletalPlantOptions {
       "muscle names or globs modelled with a rigid tendon (tendon at its slack length, fibre "
       "velocity from the musculotendon velocity, no ft/<muscle> state; for tendons short next to "
       "the fibres); the other muscles keep the elastic tendon");
+    v("passive_scaling", passive_scaling, "-",
+      "{muscles: [globs], factor: x}: the matched muscles' passive fibre force (De Groote "
+      "curve) times x");
   }
   /// Cross-field checks: no empty globs; acceleration_bound (other than its default) only with
   /// implicit_multibody.

@@ -56,10 +56,27 @@ MusculoskeletalPlant::MusculoskeletalPlant(const ModelDescription& model,
   if (static_cast<int>(paths.size()) != c->nm)
     throw InputError("musculoskeletal plant: " + std::to_string(paths.size()) +
                      " muscle paths for " + std::to_string(c->nm) + " muscles");
+  // passive_scaling: the matched muscles' passive force times the factor (a glob that matches
+  // no muscle is an error, as in rigid_tendons)
+  std::vector<char> scaled(c->nm, 0);
+  for (size_t k = 0; k < opt.passive_scaling.muscles.size(); ++k) {
+    const std::string& pat = opt.passive_scaling.muscles[k];
+    bool any = false;
+    std::vector<std::string> names;
+    for (int m = 0; m < c->nm; ++m) {
+      names.push_back(model.muscles[m].name);
+      if (globMatch(pat, model.muscles[m].name)) scaled[m] = 1, any = true;
+    }
+    if (!any)
+      throw InputError("passive_scaling.muscles[" + std::to_string(k) + "]: no muscle matches '" +
+                       pat + "'" + didYouMean(pat, names));
+  }
   for (int m = 0; m < c->nm; ++m) {
     const auto& ms = model.muscles[m];
     c->muscle_names.push_back(ms.name);
-    c->muscles.emplace_back(ms.parameters);
+    HillMuscleParameters hp = ms.parameters;
+    if (scaled[m]) hp.passive_force_scale *= opt.passive_scaling.factor;
+    c->muscles.emplace_back(hp);
     if (paths[m]->spannedCoordinates().size() > detail::kMaxSpan)
       throw InputError("muscle '" + ms.name + "' spans more than " +
                        std::to_string(detail::kMaxSpan) + " coordinates");

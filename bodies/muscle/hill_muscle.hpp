@@ -64,6 +64,11 @@ struct HillMuscleParameters {
   double max_contraction_velocity = 10.0;     ///< \f$v_{max}\f$ (\f$l^M_o\f$ per s)
   double tendon_strain_at_max_force = 0.049;  ///< \f$\varepsilon_0\f$ (dimensionless)
   bool shift_tendon_curve = true;             ///< apply the MRS shift (muscle_curves.hpp)
+  /// Passive fibre strain at which the passive force reaches \f$s F^M_o\f$, \f$e_0\f$
+  /// (dimensionless; De Groote 2016: 0.6), PassiveForceLengthCurve.
+  double passive_strain_at_max_force = 0.6;
+  /// Scale \f$s\f$ of the passive fibre force (dimensionless, >= 0; 1 = De Groote 2016).
+  double passive_force_scale = 1.0;
   double fiber_damping = 0.01;                ///< \f$\beta\f$ (dimensionless), >= 0
   double activation_time_constant = 0.015;    ///< \f$\tau_a\f$ (s)
   double deactivation_time_constant = 0.060;  ///< \f$\tau_d\f$ (s)
@@ -118,6 +123,7 @@ class HillMuscle {
 
   const HillMuscleParameters& parameters() const { return parameters_; }
   const TendonForceLengthCurve& tendonCurve() const { return tendon_; }
+  const PassiveForceLengthCurve& passiveCurve() const { return passive_; }
   const ActivationDynamics& activationDynamics() const { return activation_; }
   /// Constant fibre "height" \f$h = l^M_o\sin\alpha_o\f$ (m).
   double fiberHeight() const { return height_; }
@@ -203,6 +209,7 @@ class HillMuscle {
 
   HillMuscleParameters parameters_;
   TendonForceLengthCurve tendon_;
+  PassiveForceLengthCurve passive_;
   ActivationDynamics activation_;
   double height_ = 0.0;  ///< m
   double vmax_ = 1.0;    ///< m/s

@@ -55,7 +55,7 @@ void HillMuscle::calcFiberGeometry(const T& projected, MuscleOutputs<T>& o,
   // constant reciprocals: off the dependency chain (a division on it costs ~15 cycles)
   o.norm_fiber_length = o.fiber_length * (1.0 / parameters_.optimal_fiber_length);
   o.active_force_length_multiplier = activeForceLengthMultiplier(o.norm_fiber_length);
-  o.passive_force_multiplier = passiveForceLengthMultiplier(o.norm_fiber_length);
+  o.passive_force_multiplier = passive_.force(o.norm_fiber_length);
 }
 
 template <class T>

@@ -61,6 +61,31 @@ T activeForceLengthMultiplier(const T& norm_fiber_length);
 template <class T>
 T passiveForceLengthMultiplier(const T& norm_fiber_length);
 
+/// The passive force-length curve of one muscle: De Groote 2016 Eq. S3 with the strain at
+/// maximum isometric force \f$e_0\f$ and an overall force scale \f$s\f$ as parameters,
+/// \f$f_{PE}(\tilde l^M) = s\,\dfrac{e^{k^{PE}(\tilde l^M - 1)/e_0} - 1}{e^{k^{PE}} - 1}\f$
+/// (\f$k^{PE} = 4\f$ fixed). Zero at \f$\tilde l^M = 1\f$ and \f$s\f$ at
+/// \f$\tilde l^M = 1 + e_0\f$; the slope at optimal length is
+/// \f$s\,k^{PE} / (e_0 (e^{k^{PE}} - 1)) = 0.124\,s/e_0\f$. A larger \f$e_0\f$ makes the fibre
+/// more compliant (the curve is stretched along the length axis), \f$s\f$ scales the passive
+/// force and its stiffness at every length. The defaults (\f$e_0 = 0.6\f$, \f$s = 1\f$) give
+/// passiveForceLengthMultiplier bit for bit.
+struct PassiveForceLengthCurve {
+  double strain_at_max_force = DeGroote2016Coefficients::e0;  ///< \f$e_0\f$ (dimensionless)
+  double scale = 1.0;                                         ///< \f$s\f$ (dimensionless)
+
+  /// Curve with the given \f$e_0\f$ (> 0) and \f$s\f$ (>= 0).
+  /// \throws InputError outside those ranges.
+  static PassiveForceLengthCurve make(double strain_at_max_force, double scale);
+
+  /// \f$f_{PE}(\tilde l^M)\f$ (dimensionless, in \f$F^M_o\f$).
+  template <class T>
+  T force(const T& norm_fiber_length) const;
+
+ private:
+  double k_ = DeGroote2016Coefficients::kpe / DeGroote2016Coefficients::e0;  ///< kPE / e0
+};
+
 /// Force-velocity multiplier (De Groote 2016 Eq. S4):
 /// \f$f_V(\tilde v^M) = d_1 \ln\!\left(d_2\tilde v^M + d_3 + \sqrt{(d_2\tilde v^M + d_3)^2 + 1}
 /// \right) + d_4\f$. Strictly increasing; \f$\tilde v^M > 0\f$ is lengthening.
@@ -112,6 +137,7 @@ struct TendonForceLengthCurve {
 #define DYNOPT_MUSCLE_CURVES_EXTERN(T)                                              \
   extern template T activeForceLengthMultiplier<T>(const T&);                      \
   extern template T passiveForceLengthMultiplier<T>(const T&);                     \
+  extern template T PassiveForceLengthCurve::force<T>(const T&) const;             \
   extern template T forceVelocityMultiplier<T>(const T&);                          \
   extern template T forceVelocityMultiplierDerivative<T>(const T&);                \
   extern template T forceVelocityMultiplierInverse<T>(const T&);                   \

@@ -33,6 +33,14 @@ T passiveForceLengthMultiplier(const T& l) {
 }
 
 template <class T>
+T PassiveForceLengthCurve::force(const T& l) const {
+  using std::exp;
+  using C = DeGroote2016Coefficients;
+  static const double inv_denom = 1.0 / (std::exp(C::kpe) - 1.0);
+  return T(scale * ((exp(k_ * (l - 1.0)) - 1.0) * inv_denom));
+}
+
+template <class T>
 T forceVelocityMultiplier(const T& v) {
   using C = DeGroote2016Coefficients;
   return T(C::d1 * smoothAsinh(T(C::d2 * v + C::d3)) + C::d4);

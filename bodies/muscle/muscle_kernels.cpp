@@ -34,6 +34,19 @@ TendonForceLengthCurve TendonForceLengthCurve::fromStrainAtMaxForce(double strai
   return curve;
 }
 
+// --- passive curve ------------------------------------------------------------------------------
+
+PassiveForceLengthCurve PassiveForceLengthCurve::make(double strain, double scale) {
+  require(strain > 0.0 && std::isfinite(strain), "passive_strain_at_max_force must be > 0",
+          strain);
+  require(scale >= 0.0 && std::isfinite(scale), "passive_force_scale must be >= 0", scale);
+  PassiveForceLengthCurve curve;
+  curve.strain_at_max_force = strain;
+  curve.scale = scale;
+  curve.k_ = DeGroote2016Coefficients::kpe / strain;
+  return curve;
+}
+
 // --- activation dynamics -------------------------------------------------------------------------
 
 void ActivationDynamics::validate() const {
@@ -59,6 +72,7 @@ HillMuscle::HillMuscle(const HillMuscleParameters& p) : parameters_(p) {
   require(p.fiber_damping >= 0.0, "fiber_damping must be >= 0", p.fiber_damping);
   tendon_ = TendonForceLengthCurve::fromStrainAtMaxForce(p.tendon_strain_at_max_force,
                                                          p.shift_tendon_curve);
+  passive_ = PassiveForceLengthCurve::make(p.passive_strain_at_max_force, p.passive_force_scale);
   activation_.activation_time_constant = p.activation_time_constant;
   activation_.deactivation_time_constant = p.deactivation_time_constant;
   activation_.smoothing = p.activation_smoothing;
@@ -183,6 +197,7 @@ double solveNormFiberVelocity(double A, double P, double beta, double R) {
 #define DYNOPT_MUSCLE_INSTANTIATE(T)                                                          \
   template T activeForceLengthMultiplier<T>(const T&);                                       \
   template T passiveForceLengthMultiplier<T>(const T&);                                      \
+  template T PassiveForceLengthCurve::force<T>(const T&) const;                              \
   template T forceVelocityMultiplier<T>(const T&);                                           \
   template T forceVelocityMultiplierDerivative<T>(const T&);                                 \
   template T forceVelocityMultiplierInverse<T>(const T&);                                    \

@@ -52,6 +52,7 @@ ModelDescription sampleModel() {
   a.parameters.optimal_fiber_length = 0.107;
   a.parameters.tendon_slack_length = 0.116;
   a.slow_twitch_fraction = 0.5003;
+  a.parameters.passive_force_scale = 0.5;  // both muscles: written as muscle_defaults
   PathPointSpec p1{"thigh_r", Vector3d(0.029, -0.19, 0.031)};
   PathPointSpec p2{"thigh_r", Vector3d(0.034, -0.403, 0.005)};
   p2.conditional = true;
@@ -67,6 +68,7 @@ ModelDescription sampleModel() {
   MuscleSpec b = a;
   b.name = "ham_r";
   b.parameters.max_isometric_force = 2700;
+  b.parameters.passive_strain_at_max_force = 0.45;  // one muscle: written with it
   b.path = {PathPointSpec{"pelvis", Vector3d(-0.12, -0.1, 0.07)},
             PathPointSpec{"shank_r", Vector3d(-0.03, -0.036, 0.03)}};
   d.muscles = {a, b};
@@ -109,6 +111,12 @@ TEST(ModelFile, RoundTripIsExact) {
   EXPECT_EQ(lr.fitted, 0);  // the cached surrogates are current
   EXPECT_EQ(lr.reused, 2);
   EXPECT_EQ(modelToYaml(e), modelToYaml(d));
+  // the passive-stiffness keys: shared value in muscle_defaults, a muscle's own value with it
+  EXPECT_EQ(e.muscles[0].parameters.passive_force_scale, 0.5);
+  EXPECT_EQ(e.muscles[1].parameters.passive_strain_at_max_force, 0.45);
+  EXPECT_EQ(e.muscles[0].parameters.passive_strain_at_max_force, 0.6);
+  const std::string yaml = modelToYaml(d);
+  EXPECT_LT(yaml.find("passive_force_scale: 0.5"), yaml.find("muscles:")) << yaml;
   // the header carries the credit line
   EXPECT_NE(modelToYaml(d).find("# Credit: made up for tests (CC0)"), std::string::npos);
   // a changed geometry invalidates the cache of that muscle only

@@ -275,6 +275,55 @@ TEST(MusculoskeletalPlant, RigidTendonForceIsTheStiffTendonLimit) {
   }
 }
 
+TEST(MusculoskeletalPlant, PassiveScalingEqualsTheModelKeyAndKeepsExactDerivatives) {
+  // plant option passive_scaling {muscles: [bi*], factor: 0.3} = the model key
+  // passive_force_scale 0.3 on that muscle; both with a non-default passive strain (0.35)
+  ModelDescription keyed = smallModel(), strained = smallModel();
+  for (auto* d : {&keyed, &strained})
+    for (auto& m : d->muscles) m.parameters.passive_strain_at_max_force = 0.35;
+  keyed.muscles[1].parameters.passive_force_scale = 0.3;
+  MusculoskeletalPlantOptions o;
+  o.passive_scaling.muscles = {"bi*"};
+  o.passive_scaling.factor = 0.3;
+  MusculoskeletalPlant a(strained, smallPaths(), o), b(keyed, smallPaths(), {}),
+      plain(strained, smallPaths(), {});
+  const std::vector<std::string> names = {"muscle_force/hip_flexor", "muscle_force/biarticular",
+                                          "metabolic_rate"};
+  const auto fa = a.outputs(names), fb = b.outputs(names);
+  const auto da = a.dynamics(), db = b.dynamics(), dp = plain.dynamics();
+  auto wa = fa->createWorkspace(), wb = fb->createWorkspace();
+  auto va = da->createWorkspace(), vb = db->createWorkspace(), vp = dp->createWorkspace();
+  const size_t nx = da->numOutputs();
+  bool differs = false;
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    const auto w = randomState(a, seed);
+    double ya[3], yb[3];
+    fa->eval(wa.get(), w.data(), ya);
+    fb->eval(wb.get(), w.data(), yb);
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(ya[i], yb[i]) << names[i] << " seed " << seed;
+    std::vector<double> xa(nx), xb(nx), xp(nx);
+    da->eval(va.get(), w.data(), xa.data());
+    db->eval(vb.get(), w.data(), xb.data());
+    dp->eval(vp.get(), w.data(), xp.data());
+    EXPECT_EQ(xa, xb) << "seed " << seed;
+    differs = differs || xa != xp;
+    const auto r = checkPointFunction(*a.dynamics(), w, 1e-6, 1e-6);
+    EXPECT_TRUE(r.ok(1e-6)) << r.max_error << " at " << r.worst << " missing " << r.missing;
+    const auto ro = checkPointFunction(*fa, w, 1e-6, 1e-6);
+    EXPECT_TRUE(ro.ok(1e-6)) << ro.max_error << " at " << ro.worst;
+  }
+  EXPECT_TRUE(differs) << "the scaled muscle's force never changed";
+  o.passive_scaling.muscles = {"bi*", "quadriceps"};
+  try {
+    MusculoskeletalPlant bad(smallModel(), smallPaths(), o);
+    FAIL() << "accepted a glob that matches no muscle";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("passive_scaling.muscles[1]: no muscle matches"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(MusculoskeletalPlant, FunctionsAreThreadSafeWithOwnWorkspaces) {
   // The functions keep all scratch in their workspaces (multiple shooting integrates intervals
   // on threads sharing one function object): two threads evaluating different states with

@@ -446,3 +446,97 @@ TEST(HillMuscleDerivatives, CurvesAndActivationDualAndDual2MatchFiniteDifference
 
 }  // namespace
 }  // namespace dynopt::bodies
+
+// --- passive-stiffness parameters (passive_strain_at_max_force, passive_force_scale) ----------
+
+namespace dynopt::bodies {
+namespace {
+
+TEST(PassiveCurve, DefaultsAreTheDeGrooteCurveBitForBit) {
+  const PassiveForceLengthCurve def{};
+  const auto made = PassiveForceLengthCurve::make(0.6, 1.0);
+  for (double l = 0.3; l <= 1.9; l += 0.0137) {
+    EXPECT_EQ(def.force(l), passiveForceLengthMultiplier(l)) << l;
+    EXPECT_EQ(made.force(l), passiveForceLengthMultiplier(l)) << l;
+  }
+  // a muscle with the default parameters uses that curve
+  const HillMuscle m(vastiParameters());
+  const double lmt = mtLengthFor(m, 0.0, 1.3);
+  const auto o = m.calcRigid(0.2, lmt, 0.05);
+  EXPECT_EQ(o.passive_force_multiplier, passiveForceLengthMultiplier(o.norm_fiber_length));
+}
+
+TEST(PassiveCurve, StrainAtMaxForceAndScale) {
+  for (double e0 : {0.2, 0.6, 1.5})
+    for (double s : {0.0, 0.1, 0.25, 1.0, 3.0}) {
+      const auto c = PassiveForceLengthCurve::make(e0, s);
+      EXPECT_EQ(c.force(1.0), 0.0);
+      EXPECT_NEAR(c.force(1.0 + e0), s, 1e-12 * (1.0 + s)) << e0 << " " << s;
+      // the scale multiplies the whole curve; e0 stretches it along the length axis
+      for (double l : {0.7, 1.1, 1.4})
+        EXPECT_NEAR(c.force(l), s * PassiveForceLengthCurve::make(e0, 1.0).force(l), 1e-14);
+      for (double l : {0.9, 1.05, 1.2})
+        EXPECT_NEAR(PassiveForceLengthCurve::make(e0, 1.0).force(1.0 + (l - 1.0) * e0 / 0.6),
+                    passiveForceLengthMultiplier(l), 1e-12);
+    }
+  EXPECT_THROW(PassiveForceLengthCurve::make(0.0, 1.0), InputError);
+  EXPECT_THROW(PassiveForceLengthCurve::make(0.6, -0.1), InputError);
+  HillMuscleParameters p;
+  p.passive_strain_at_max_force = -1.0;
+  EXPECT_THROW(HillMuscle{p}, InputError);
+  p = {};
+  p.passive_force_scale = -1.0;
+  EXPECT_THROW(HillMuscle{p}, InputError);
+  // a muscle's passive fibre force follows its parameters
+  p = vastiParameters();
+  p.passive_strain_at_max_force = 0.3;
+  p.passive_force_scale = 0.25;
+  const HillMuscle m(p);
+  const double lm = 1.3 * p.optimal_fiber_length, h = m.fiberHeight();
+  const double lmt = p.tendon_slack_length + std::sqrt(lm * lm - h * h);  // rigid: l^M = 1.3
+  const auto o = m.calcRigid(0.0, lmt, 0.0);
+  EXPECT_NEAR(o.norm_fiber_length, 1.3, 1e-12);
+  EXPECT_NEAR(o.passive_fiber_force, p.max_isometric_force * 0.25, 1e-9 * p.max_isometric_force);
+}
+
+TEST(PassiveCurveDerivatives, NonDefaultCurvesAndMusclesMatchFiniteDifferences) {
+  for (const auto& [e0, s] : {std::pair{0.3, 0.5}, std::pair{1.2, 2.0}, std::pair{0.6, 0.1}}) {
+    const auto c = PassiveForceLengthCurve::make(e0, s);
+    auto curve = [&](const auto& x) {
+      using T = typename std::decay_t<decltype(x)>::Scalar;
+      VectorX<T> y(1);
+      y << c.force(x(0));
+      return y;
+    };
+    for (double l : {0.6, 1.0, 1.25, 1.5}) {
+      VectorXd x(1);
+      x << l;
+      char name[64];
+      std::snprintf(name, sizeof name, "passive e0=%g s=%g l=%g", e0, s, l);
+      expectCheck(name, checkDerivatives(curve, x, VectorXd::Constant(1, 1e-4)));
+    }
+    // the muscle kernels with that curve (rigid and elastic tendon)
+    HillMuscleParameters p = soleusParameters();
+    p.passive_strain_at_max_force = e0;
+    p.passive_force_scale = s;
+    const HillMuscle m(p);
+    for (double a : {0.0, 0.6}) {
+      VectorXd xr(3);
+      xr << a, mtLengthFor(m, 0.0, 1.25), 0.1;
+      VectorXd hr(3);
+      hr << 1e-4, 1e-5, 1e-4;
+      char name[64];
+      std::snprintf(name, sizeof name, "rigid e0=%g s=%g a=%g", e0, s, a);
+      expectCheck(name, checkDerivatives(RigidKernel{&m}, xr, hr));
+      VectorXd xe(4);
+      xe << a, 0.3, mtLengthFor(m, 0.3, 1.2), -0.2;
+      VectorXd he(4);
+      he << 1e-4, 1e-4, 1e-5, 1e-4;
+      std::snprintf(name, sizeof name, "explicit e0=%g s=%g a=%g", e0, s, a);
+      expectCheck(name, checkDerivatives(ExplicitKernel{&m}, xe, he));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace dynopt::bodies
