@@ -84,6 +84,8 @@ TimeSpec TimeConfig::spec() const {
 void GuessConfig::validate(const ConfigChecker& c) const {
   if (!file.empty() && !result.empty())
     c.fail("result", "give either 'file' or 'result', not both");
+  if (perturb.amplitude > 0.0 && file.empty() && result.empty())
+    c.fail("perturb.amplitude", "perturbs a guess file or result; neither is given");
 }
 
 void TiedControlConfig::validate(const ConfigChecker& c) const {

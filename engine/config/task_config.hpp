@@ -109,11 +109,37 @@ struct TimeConfig {
   TimeSpec spec() const;
 };
 
+/// `problem.guess.perturb`: a seeded, smooth perturbation of a guess read from a file or a
+/// result folder (multi-start). Every state and control column v of the guess gets
+/// \f$v(\tau) + a R_v (c_0 + c_1 \sin 2\pi\tau + c_2 \cos 2\pi\tau)/3\f$, with
+/// \f$\tau\f$ the time normalised to [0, 1] over the guess, \f$c_i\f$ uniform in [-1, 1]
+/// (drawn per variable from a 64-bit Mersenne Twister seeded with `seed`, in the order of the
+/// plant's states then controls), \f$R_v\f$ the range (max - min) of v over the guess or, where
+/// the guess is constant, the variable's bound range (no perturbation if that is infinite);
+/// then clipped to the bounds. The harmonic form keeps a periodic guess periodic.
+/// Deterministic for a seed.
+struct GuessPerturbConfig {
+  double amplitude = 0.0;  ///< a (-): 0 = no perturbation
+  int seed = 0;
+
+  template <class V>
+  void visit(V& v) {
+    v("amplitude", amplitude, "-",
+      "perturbation size as a fraction of each variable's range over the guess (its bound "
+      "range where the guess is constant); 0 = none",
+      {.min = 0.0});
+    v("seed", seed, "-", "seed of the perturbation (same seed = same perturbed guess)",
+      {.min = 0.0});
+  }
+  bool operator==(const GuessPerturbConfig&) const = default;
+};
+
 /// `problem.guess`.
 struct GuessConfig {
   FilePath file;             ///< CSV or .sto with a time column and named columns
   FilePath result;           ///< a previous run folder (its states.csv and controls.csv)
   NamedList<double> values;  ///< glob -> constant value (SI), applied before file/result
+  GuessPerturbConfig perturb;  ///< perturbation of the file/result guess (multi-start)
 
   template <class V>
   void visit(V& v) {
@@ -121,6 +147,8 @@ struct GuessConfig {
       "CSV or OpenSim .sto file (time column + variable columns), interpolated onto the grid");
     v("result", result, "-", "folder of a previous dynopt run (reads states.csv, controls.csv)");
     v("values", values, "SI", "constant guesses: variable name or glob -> value");
+    v("perturb", perturb, "-",
+      "{amplitude, seed}: seeded smooth perturbation of the file/result guess (multi-start)");
   }
   void validate(const ConfigChecker& c) const;
   bool operator==(const GuessConfig&) const = default;

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <numbers>
+#include <random>
 #include <optional>
 #include <sstream>
 
@@ -212,7 +214,7 @@ void Study::buildGuess() {
   for (const auto& v : problem_.states) sn.push_back(v.name);
   for (const auto& v : problem_.controls) cn.push_back(v.name);
   int matched = 0;
-  const Trajectory tr = trajectoryFromTables(tables, sn, cn, &matched);
+  Trajectory tr = trajectoryFromTables(tables, sn, cn, &matched);
   if (matched == 0) {
     std::string cols;
     for (const auto& t : tables)
@@ -220,7 +222,48 @@ void Study::buildGuess() {
         cols += (cols.empty() ? "" : ", ") + t.columns[k];
     m.fail(key, "no column names a state or control of the plant (columns: " + cols + ")");
   }
+  if (g.perturb.amplitude > 0.0) {
+    perturbGuess(tr, g.perturb.amplitude, static_cast<std::uint64_t>(g.perturb.seed));
+    guess_source_ += ", perturbed (amplitude " + formatNumber(g.perturb.amplitude) + ", seed " +
+                     std::to_string(g.perturb.seed) + ")";
+  }
   transcription_->setGuess(tr);
+}
+
+void Study::perturbGuess(Trajectory& tr, double amplitude, std::uint64_t seed) const {
+  std::mt19937_64 rng(seed);
+  // uniform in [-1, 1] from the raw 64-bit output (the standard fixes mt19937_64's sequence,
+  // not that of uniform_real_distribution)
+  auto uniform = [&] { return 2.0 * static_cast<double>(rng() >> 11) * 0x1.0p-53 - 1.0; };
+  const int n = tr.size();
+  const double t0 = n > 0 ? tr.time.front() : 0.0;
+  const double span = n > 1 ? tr.time.back() - t0 : 1.0;
+  auto perturbColumn = [&](Eigen::MatrixXd& m, int col, const Bounds& b) {
+    const double c0 = uniform(), c1 = uniform(), c2 = uniform();
+    // the variable's excursion over the guess; its bound range where the guess is constant
+    double range = n > 0 ? m.col(col).maxCoeff() - m.col(col).minCoeff() : 0.0;
+    if (!(range > 0.0) && b.isFinite()) range = b.upper - b.lower;
+    if (!(range > 0.0) || !std::isfinite(range)) return;
+    for (int r = 0; r < n; ++r) {
+      const double w = 2.0 * std::numbers::pi * (tr.time[r] - t0) / span;
+      const double v = m(r, col) + amplitude * range *
+                                       (c0 + c1 * std::sin(w) + c2 * std::cos(w)) / 3.0;
+      m(r, col) = std::clamp(v, b.lower, b.upper);
+    }
+  };
+  // fixed order (the plant's states, then its controls) whatever the columns of the guess
+  for (const auto& v : problem_.states) {
+    const int c = indexOf(tr.state_names, v.name);
+    if (c >= 0) perturbColumn(tr.states, c, v.bounds);
+    else
+      for (int k = 0; k < 3; ++k) uniform();
+  }
+  for (const auto& v : problem_.controls) {
+    const int c = indexOf(tr.control_names, v.name);
+    if (c >= 0) perturbColumn(tr.controls, c, v.bounds);
+    else
+      for (int k = 0; k < 3; ++k) uniform();
+  }
 }
 
 ProblemSize Study::size() const {

@@ -60,6 +60,8 @@ class Study {
  private:
   void buildProblem(const RegistrySet& reg);
   void buildGuess();
+  /// problem.guess.perturb applied to the guess read from a file or result (GuessPerturbConfig).
+  void perturbGuess(Trajectory& guess, double amplitude, std::uint64_t seed) const;
   void log(const std::string& line) const;
 
   LoadedTask task_;

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -133,6 +134,47 @@ std::string pointName(const SweepConfig& cfg, const std::vector<int>& idx) {
   return s;
 }
 
+/// `starts: {chains: one|both, guess: BOOL, perturbed: K, seed: S, amplitude: A}`.
+void readStarts(const std::string& file, const YAML::Node& n, SweepStarts& st) {
+  checkKeys(file, n, "starts", {"chains", "guess", "perturbed", "seed", "amplitude"});
+  st.enabled = true;
+  if (n["chains"]) {
+    const std::string v = scalar(file, n["chains"], "starts.chains");
+    if (v != "one" && v != "both")
+      throw InputError(where(file, n["chains"], "starts.chains") + "expected one or both, got '" +
+                       v + "'");
+    st.both = v == "both";
+  }
+  if (n["guess"]) {
+    bool b = false;
+    if (!n["guess"].IsScalar() || !YAML::convert<bool>::decode(n["guess"], b))
+      throw InputError(where(file, n["guess"], "starts.guess") + "expected true or false");
+    st.guess = b;
+  }
+  auto integer = [&](const char* key, int& out) {
+    const std::string k = std::string("starts.") + key;
+    const std::string v = scalar(file, n[key], k);
+    char* end = nullptr;
+    const long x = std::strtol(v.c_str(), &end, 10);
+    if (v.empty() || !end || *end || x < 0 || x > 1000000)
+      throw InputError(where(file, n[key], k) + "expected an integer in [0, 1000000], got '" + v +
+                       "'");
+    out = static_cast<int>(x);
+  };
+  if (n["perturbed"]) integer("perturbed", st.perturbed);
+  if (n["seed"]) integer("seed", st.seed);
+  if (n["amplitude"]) {
+    const std::string v = scalar(file, n["amplitude"], "starts.amplitude");
+    char* end = nullptr;
+    const double x = std::strtod(v.c_str(), &end);
+    if (v.empty() || !end || *end || !(x > 0.0) || !std::isfinite(x))
+      throw InputError(where(file, n["amplitude"], "starts.amplitude") +
+                       "expected a number > 0 (fraction of each variable's range over the "
+                       "guess), got '" + v + "'");
+    st.amplitude = x;
+  }
+}
+
 }  // namespace
 
 SweepConfig loadSweepConfig(const std::string& path, const std::vector<std::string>& overrides) {
@@ -147,7 +189,8 @@ SweepConfig loadSweepConfig(const std::string& path, const std::vector<std::stri
                      std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
   }
   checkKeys(path, root, "",
-            {"task", "output", "jobs", "axes", "set", "metrics", "plots", "post", "report"});
+            {"task", "output", "jobs", "axes", "set", "metrics", "plots", "post", "report",
+             "starts"});
   if (!root["task"]) throw InputError(path + ": task: missing (the task file to sweep)");
   const fs::path base = fs::path(path).parent_path();
   cfg.task = scalar(path, root["task"], "task");
@@ -241,6 +284,7 @@ SweepConfig loadSweepConfig(const std::string& path, const std::vector<std::stri
       throw InputError(where(path, root["report"], "report") + "expected true or false");
     }
   }
+  if (root["starts"]) readStarts(path, root["starts"], cfg.starts);
   if (root["post"]) {
     const YAML::Node po = root["post"];
     checkKeys(path, po, "post", {"command", "creates"});
@@ -329,13 +373,18 @@ pid_t spawn(std::vector<std::string> args, const std::string& log, int err_fd = 
 }
 
 pid_t launchPoint(const SweepConfig& cfg, const SweepPoint& p, const std::string& exe,
-                  const std::string& warm) {
+                  const std::string& warm, const std::vector<std::string>& extra = {}) {
   std::vector<std::string> args = {exe, "run", cfg.task, "-o", p.dir};
   for (const auto& s : pointOverrides(cfg, p.index)) args.push_back("--set=" + s);
   if (!warm.empty()) {
     // the warm start replaces any guess file of the task (file and result are exclusive)
     args.push_back("--set=problem.guess.file=\"\"");
     args.push_back("--set=problem.guess.result=" + warm);
+  }
+  args.insert(args.end(), extra.begin(), extra.end());
+  if (cfg.starts.enabled) {
+    // a start records its warm start beside its folder (read by the guess start and starts.json)
+    std::ofstream(p.dir + ".warm") << (warm.empty() ? "task guess" : warm) << "\n";
   }
   // the sweep's report writes the points' reports at the end, after their post-processing
   if (cfg.report) args.push_back("--set=output.report=false");
@@ -528,6 +577,349 @@ int runChains(const SweepConfig& cfg, const std::vector<std::vector<SweepPoint>>
   return not_converged;
 }
 
+/// The start folders of a point: `<point>.starts/<name>`.
+std::string startDir(const SweepPoint& p, const std::string& name) {
+  return p.dir + ".starts/" + name;
+}
+
+/// Names of the starts every point may have, in their order (see sweep.hpp).
+std::vector<std::string> startNames(const SweepStarts& s) {
+  std::vector<std::string> v = {"chain"};
+  if (s.both) v.push_back("reverse");
+  if (s.guess) v.push_back("guess");
+  for (int k = 1; k <= s.perturbed; ++k) v.push_back("perturbed_" + std::to_string(k));
+  return v;
+}
+
+/// Writes a summary.json for a start that was not run (status `same_as_chain` or `skipped`).
+void writeNotRun(const std::string& dir, const std::string& status, const std::string& why) {
+  fs::create_directories(dir);
+  writeFileAtomically(fs::path(dir) / "summary.json",
+                      json{{"status", status}, {"converged", false}, {"reason", why}}.dump(2) +
+                          "\n");
+}
+
+/// Seed of perturbed start k at the grid point with linear index `ordinal` (deterministic).
+int perturbSeed(int base, size_t ordinal, int k) {
+  const std::uint64_t s = static_cast<std::uint64_t>(base) * 1000003u +
+                          static_cast<std::uint64_t>(ordinal) * 1009u + static_cast<unsigned>(k);
+  return static_cast<int>(s % 2147483647u);
+}
+
+/// The point's final folder: a copy of its best start with starts.json, made atomically
+/// (copied beside it, then renamed into place). Returns a one-line description.
+std::string finalisePoint(const SweepPoint& p, const std::vector<std::string>& names) {
+  json starts = json::object();
+  std::string best;
+  double best_obj = std::numeric_limits<double>::infinity();
+  double lo = best_obj, hi = -best_obj;
+  int converged = 0, ran = 0;
+  for (const auto& n : names) {
+    json j;
+    json e = {{"status", "none"}};  // no such start here (a reverse start at a chain's end)
+    if (pointFinished(startDir(p, n), &j)) {
+      const std::string st = j.value("status", std::string("?"));
+      if (st != "same_as_chain" && st != "skipped") ++ran;
+      e = {{"status", j.value("status", std::string("?"))},
+           {"converged", pointConverged(j)},
+           {"objective", j.contains("objective") ? j["objective"] : json(nullptr)},
+           {"iterations", j.contains("iterations") ? j["iterations"] : json(nullptr)}};
+      if (j.contains("reason")) e["reason"] = j["reason"];
+      const fs::path w = startDir(p, n) + ".warm";
+      if (fs::exists(w)) {
+        std::ifstream in(w);
+        std::string line;
+        std::getline(in, line);
+        e["warm_start"] = line;
+      }
+      const double obj = j.value("objective", std::nan(""));
+      if (pointConverged(j) && std::isfinite(obj)) {
+        ++converged;
+        lo = std::min(lo, obj);
+        hi = std::max(hi, obj);
+        if (obj < best_obj) best_obj = obj, best = n;  // ties: the earlier start
+      }
+    }
+    starts[n] = e;
+  }
+  json info = {{"starts", starts},
+               {"run", ran},
+               {"converged", converged},
+               {"best", best.empty() ? json(nullptr) : json(best)}};
+  info["best_objective"] = best.empty() ? json(nullptr) : json(best_obj);
+  info["spread"] = converged >= 2 ? json((hi - lo) / std::fabs(lo)) : json(nullptr);
+  info["worst_objective"] = converged >= 1 ? json(hi) : json(nullptr);
+  const std::string from = best.empty() ? "chain" : best;
+  const fs::path tmp = p.dir + ".final.tmp";
+  std::error_code ec;
+  fs::remove_all(tmp, ec);
+  if (pointFinished(startDir(p, from)) && fs::exists(fs::path(startDir(p, from)) / "states.csv"))
+    fs::copy(startDir(p, from), tmp, fs::copy_options::recursive);
+  else
+    fs::create_directories(tmp);
+  if (!fs::exists(tmp / "summary.json"))
+    std::ofstream(tmp / "summary.json")
+        << json{{"status", "failed"}, {"converged", false}}.dump(2) << "\n";
+  info["copied_from"] = from;
+  std::ofstream(tmp / "starts.json") << info.dump(2) << "\n";
+  fs::remove_all(p.dir, ec);
+  fs::rename(tmp, p.dir);
+  char buf[160];
+  if (best.empty())
+    std::snprintf(buf, sizeof buf, "no start converged");
+  else
+    std::snprintf(buf, sizeof buf,
+                  "best start %s, objective %.6g, %d of %d starts converged, spread %.3g %%",
+                  best.c_str(), best_obj, converged, ran,
+                  converged >= 2 ? 100.0 * (hi - lo) / std::fabs(lo) : 0.0);
+  return buf;
+}
+
+/// Multi-start version of runChains (see sweep.hpp): a graph of runs, each launched once the
+/// runs its warm start reads have finished. Returns the number of points whose best start did
+/// not converge.
+int runMultiStart(const SweepConfig& cfg, const std::vector<std::vector<SweepPoint>>& chains,
+                  const std::string& exe, int jobs) {
+  enum Kind { Chain, Reverse, Guess, Perturbed, Final, Post };
+  struct Node {
+    Kind kind;
+    size_t c, j;  // chain and position
+    int k = 0;    // perturbed index (1-based)
+    std::string name;
+    std::vector<size_t> deps;
+    bool done = false;
+    pid_t pid = 0;
+  };
+  const std::vector<std::string> names = startNames(cfg.starts);
+  std::vector<Node> nodes;
+  // node ids per chain position: starts by name, final, post
+  std::vector<std::vector<std::map<std::string, size_t>>> id(chains.size());
+  for (size_t c = 0; c < chains.size(); ++c) {
+    id[c].resize(chains[c].size());
+    for (size_t j = 0; j < chains[c].size(); ++j) {
+      auto add = [&](Kind kind, const std::string& name, int k = 0) {
+        nodes.push_back({kind, c, j, k, name, {}});
+        id[c][j][name] = nodes.size() - 1;
+      };
+      add(Chain, "chain");
+      if (cfg.starts.both && j + 1 < chains[c].size()) add(Reverse, "reverse");
+      if (cfg.starts.guess) add(Guess, "guess");
+      for (int k = 1; k <= cfg.starts.perturbed; ++k)
+        add(Perturbed, "perturbed_" + std::to_string(k), k);
+      add(Final, "#final");
+      if (!cfg.post.empty()) add(Post, "#post");
+    }
+  }
+  for (size_t c = 0; c < chains.size(); ++c)
+    for (size_t j = 0; j < chains[c].size(); ++j) {
+      auto& m = id[c][j];
+      auto dep = [&](const std::string& on, const std::string& who) {
+        if (m.count(on) && m.count(who)) nodes[m[who]].deps.push_back(m[on]);
+      };
+      if (j > 0) nodes[m["chain"]].deps.push_back(id[c][j - 1]["chain"]);
+      dep("chain", "guess");
+      for (int k = 1; k <= cfg.starts.perturbed; ++k) {
+        dep("chain", "perturbed_" + std::to_string(k));
+        dep("guess", "perturbed_" + std::to_string(k));
+      }
+      if (m.count("reverse")) nodes[m["reverse"]].deps.push_back(id[c][j + 1]["#final"]);
+      for (const auto& [n, i] : m)
+        if (n[0] != '#') nodes[m["#final"]].deps.push_back(i);
+      dep("#final", "#post");
+    }
+  // resume: what earlier runs finished
+  size_t runs_total = 0, runs_done = 0;
+  for (auto& n : nodes) {
+    const SweepPoint& p = chains[n.c][n.j];
+    if (n.kind == Final) n.done = pointFinished(p.dir);
+    else if (n.kind == Post) n.done = pointFinished(p.dir) && !needsPost(cfg, p);
+    else {
+      ++runs_total;
+      n.done = pointFinished(startDir(p, n.name)) || pointFinished(p.dir);
+      runs_done += n.done;
+    }
+  }
+  if (runs_done > 0)
+    std::fprintf(stderr, "sweep: %zu of %zu starts already finished, resuming\n", runs_done,
+                 runs_total);
+  // the grid position of each point (perturbation seeds)
+  auto ordinal = [&](const SweepPoint& p) {
+    size_t o = 0;
+    for (size_t a = 0; a < cfg.axes.size(); ++a)
+      o = o * cfg.axes[a].values.size() + static_cast<size_t>(p.index[a]);
+    return o;
+  };
+  auto converged = [](const std::string& dir, double* obj = nullptr) {
+    json j;
+    if (!pointFinished(dir, &j) || !pointConverged(j)) return false;
+    if (obj) *obj = j.value("objective", std::nan(""));
+    return true;
+  };
+  int not_converged = 0;
+  std::map<pid_t, size_t> owner;
+  Stopwatch clock;
+  auto remaining = [&](size_t c) {
+    size_t r = 0;
+    for (size_t j = 0; j < chains[c].size(); ++j)
+      for (const auto& [n, i] : id[c][j]) r += !nodes[i].done && nodes[i].kind != Final;
+    return r;
+  };
+  // Starts a ready node: returns false if it finished at once (not run / inline).
+  auto start = [&](size_t i) -> bool {
+    Node& n = nodes[i];
+    const SweepPoint& p = chains[n.c][n.j];
+    if (n.kind == Final) {
+      const std::string what = finalisePoint(p, names);
+      json j;
+      if (!(pointFinished(p.dir, &j) && pointConverged(j))) ++not_converged;
+      std::fprintf(stderr, "sweep: %s: %s (%.1f s elapsed)\n", describePoint(cfg, p).c_str(),
+                   what.c_str(), clock.seconds());
+      n.done = true;
+      return false;
+    }
+    if (n.kind == Post) {
+      n.pid = launchPost(cfg, p, exe);
+      return true;
+    }
+    const std::string dir = startDir(p, n.name);
+    std::string warm;  // result folder of the warm start ("" = the task's guess)
+    std::vector<std::string> extra;
+    if (n.kind == Chain) {
+      for (size_t j = n.j; j-- > 0;)
+        if (converged(startDir(chains[n.c][j], "chain"))) {
+          warm = startDir(chains[n.c][j], "chain");
+          break;
+        }
+    } else if (n.kind == Reverse) {
+      for (size_t j = n.j + 1; j < chains[n.c].size() && warm.empty(); ++j)
+        if (converged(chains[n.c][j].dir)) warm = chains[n.c][j].dir;
+      if (warm.empty()) {
+        writeNotRun(dir, "skipped", "no converged point after it in its chain");
+        n.done = true;
+        return false;
+      }
+    } else if (n.kind == Guess) {
+      const fs::path w = startDir(p, "chain") + ".warm";
+      std::string line;
+      if (std::ifstream in(w); in) std::getline(in, line);
+      if (line.empty() || line == "task guess") {
+        writeNotRun(dir, "same_as_chain", "the chain start used the task's guess");
+        n.done = true;
+        return false;
+      }
+    } else if (n.kind == Perturbed) {
+      double best = std::numeric_limits<double>::infinity(), o = 0.0;
+      for (const char* s : {"chain", "guess"})
+        if (converged(startDir(p, s), &o) && o < best) best = o, warm = startDir(p, s);
+      char amp[64];
+      std::snprintf(amp, sizeof amp, "%.17g", cfg.starts.amplitude);
+      extra.push_back(std::string("--set=problem.guess.perturb.amplitude=") + amp);
+      extra.push_back("--set=problem.guess.perturb.seed=" +
+                      std::to_string(perturbSeed(cfg.starts.seed, ordinal(p), n.k)));
+    }
+    std::error_code ec;
+    fs::remove_all(dir, ec);  // a stale folder of an interrupted start
+    fs::create_directories(fs::path(dir).parent_path());
+    SweepPoint sp = p;
+    sp.dir = dir;
+    n.pid = launchPoint(cfg, sp, exe, warm, extra);
+    return true;
+  };
+  size_t finished_runs = runs_done;
+  while (!g_interrupted) {
+    bool all = true, progressed = true;
+    while (progressed && !g_interrupted) {  // inline nodes may make others ready
+      progressed = false;
+      std::vector<size_t> ready;
+      for (size_t i = 0; i < nodes.size(); ++i) {
+        if (nodes[i].done || nodes[i].pid) continue;
+        bool ok = true;
+        for (size_t d : nodes[i].deps) ok = ok && nodes[d].done;
+        if (ok) ready.push_back(i);
+      }
+      // chains with the most work left first (ties: file order); finals and skips first
+      std::vector<size_t> rem(chains.size());
+      for (size_t c = 0; c < chains.size(); ++c) rem[c] = remaining(c);
+      std::stable_sort(ready.begin(), ready.end(), [&](size_t a, size_t b) {
+        return rem[nodes[a].c] > rem[nodes[b].c];
+      });
+      for (size_t i : ready) {
+        const bool process = nodes[i].kind == Post || nodes[i].kind == Chain ||
+                             nodes[i].kind == Reverse || nodes[i].kind == Perturbed ||
+                             nodes[i].kind == Guess;
+        if (process && nodes[i].kind != Guess && static_cast<int>(owner.size()) >= jobs) continue;
+        if (nodes[i].kind == Guess && static_cast<int>(owner.size()) >= jobs) {
+          // a guess start that will not run (same as chain) is decided without a free job
+          const fs::path w = startDir(chains[nodes[i].c][nodes[i].j], "chain") + ".warm";
+          std::string line;
+          if (std::ifstream in(w); in) std::getline(in, line);
+          if (!(line.empty() || line == "task guess")) continue;
+        }
+        if (start(i)) {
+          owner[nodes[i].pid] = i;
+        } else {
+          if (nodes[i].kind != Final) ++finished_runs;
+          progressed = true;
+        }
+      }
+    }
+    for (const auto& n : nodes) all = all && n.done;
+    if (all || owner.empty()) break;
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, 0);
+    if (pid < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
+    const auto it = owner.find(pid);
+    if (it == owner.end()) continue;
+    Node& n = nodes[it->second];
+    owner.erase(it);
+    n.pid = 0;
+    const SweepPoint& p = chains[n.c][n.j];
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    if (n.kind == Post) {
+      if (g_interrupted) break;
+      if (code != 0 || needsPost(cfg, p))
+        std::fprintf(stderr, "sweep: post-processing of %s failed (exit %d, see %s.post.log)\n",
+                     p.dir.c_str(), code, p.dir.c_str());
+      n.done = true;
+      continue;
+    }
+    const std::string dir = startDir(p, n.name);
+    json j;
+    const bool fin = pointFinished(dir, &j);
+    if (g_interrupted && !fin) break;
+    std::string what;
+    if (fin) {
+      what = pointConverged(j) ? "converged"
+                               : "NOT converged (" + j.value("status", std::string("?")) + ")";
+      char buf[128];
+      std::snprintf(buf, sizeof buf, ", objective %.6g, %d iterations",
+                    j.value("objective", std::nan("")), j.value("iterations", -1));
+      what += buf;
+    } else {
+      what = "FAILED (exit " + std::to_string(code) + ", see " + dir + ".log)";
+      fs::create_directories(dir);
+      std::ofstream(fs::path(dir) / "summary.json")
+          << json{{"status", "failed"}, {"converged", false}, {"exit_code", code}}.dump(2)
+          << "\n";
+    }
+    n.done = true;
+    ++finished_runs;
+    std::fprintf(stderr, "sweep: [%zu/%zu] %s, start %s: %s (%.1f s elapsed)\n", finished_runs,
+                 runs_total, describePoint(cfg, p).c_str(), n.name.c_str(), what.c_str(),
+                 clock.seconds());
+  }
+  if (g_interrupted) {
+    for (const auto& [pid, i] : owner) kill(pid, SIGTERM);
+    for (const auto& [pid, i] : owner) waitpid(pid, nullptr, 0);
+    std::fprintf(stderr, "sweep: interrupted; %zu of %zu starts finished (rerun to resume)\n",
+                 finished_runs, runs_total);
+  }
+  return not_converged;
+}
+
 double toNumber(const std::string& s) {
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
@@ -553,6 +945,13 @@ void writeSweepTable(const SweepConfig& cfg) {
                                    "wall_seconds"};
   for (const auto& m : cfg.metrics)
     if (indexOf(cols, m) < 0) cols.push_back(m);
+  if (cfg.starts.enabled) {  // the spread across starts (starts.json of each point)
+    for (const char* k : {"best", "converged", "best_objective", "worst_objective", "spread"})
+      cols.push_back(std::string("starts.json:") + k);
+    for (const auto& n : startNames(cfg.starts))
+      for (const char* k : {"status", "objective", "iterations"})
+        cols.push_back("starts.json:starts." + n + "." + k);
+  }
   json table = json::array();
   std::ostringstream csv;
   for (const auto& a : cfg.axes) csv << csvEscape(a.key) << ",";
@@ -677,6 +1076,8 @@ void writeReport(const SweepConfig& cfg, const std::string& exe) {
 }  // namespace
 
 int runSweep(const SweepConfig& cfg, const std::string& exe, bool) {
+  if (cfg.starts.enabled && launchedUnderMpi())
+    throw InputError(cfg.file + ": starts: multi-start sweeps run in one process (without mpirun)");
   preflight(cfg, exe);  // before anything is written
   fs::create_directories(fs::path(cfg.output) / "points");
   auto chains = sweepChains(cfg);
@@ -701,7 +1102,8 @@ int runSweep(const SweepConfig& cfg, const std::string& exe, bool) {
   if (launchedUnderMpi())
     std::fprintf(stderr, "sweep: this dynopt was built without MPI; running all points here\n");
 #endif
-  const int nc = runChains(cfg, chains, exe, jobs);
+  const int nc = cfg.starts.enabled ? runMultiStart(cfg, chains, exe, jobs)
+                                    : runChains(cfg, chains, exe, jobs);
   int total_nc = nc;
 #ifdef DYNOPT_WITH_MPI
   if (mpi) {
@@ -762,7 +1164,9 @@ int sweepMain(int argc, char** argv, const std::string& exe) {
           "chain), in parallel processes, resuming finished points. Under mpirun each rank\n"
           "takes a share of the chains and rank 0 writes the table.\n"
           "Writes DIR/table.csv, DIR/table.json, one SVG per plot, one result folder per point.\n"
-          "--set overrides apply to every point. Exit: 0 all converged, 3 some did not, 2 bad input.\n");
+          "--set overrides apply to every point. Exit: 0 all converged, 3 some did not, 2 bad input.\n"
+          "Multi-start per point: `starts: {chains: one|both, guess: BOOL, perturbed: K, seed: S,\n"
+          "amplitude: A}` in the sweep file (engine/sweep/sweep.hpp).\n");
       return 0;
     }
     if ((a == "-o" || a == "--output") && i + 1 < argc) {

@@ -25,6 +25,27 @@
 /// `creates` file, so a resumed sweep post-processes only the points that lack it. A metric or
 /// plot path is a dot path into the point's summary.json, or `FILE:dot.path` into another JSON
 /// file of the point folder (e.g. `speech_metrics.json:energy.per_cycle_J`).
+///
+/// **Multi-start** (`starts:`, off by default; without it a sweep runs exactly as above). Each
+/// point is solved from several starts, each an ordinary run in
+/// `points/<point>.starts/<start>/`, and the point folder becomes a copy of the start with the
+/// lowest objective among those that converged (else of the `chain` start), with `starts.json`
+/// listing every start's status, objective, iterations and warm start, the best start and the
+/// spread (max - min) / min of the converged objectives. The starts:
+///  - `chain`: the warm-start chain above, unchanged (so the multi-start best is never above
+///    the single-start result of the same binary);
+///  - `reverse` (`chains: both`): the chain run back the other way, each point warm-started from
+///    the final (best) result of the point after it in its chain: a point of a chain that goes
+///    up along the axis gets a start from the point above it, and vice versa; the chain's last
+///    point has no reverse start;
+///  - `guess` (`guess: true`): the task's own guess (skipped, status `same_as_chain`, where the
+///    chain start had no warm start);
+///  - `perturbed_1..K` (`perturbed: K`): the better converged of `chain` and `guess` (else the
+///    task's guess) perturbed by `problem.guess.perturb` with amplitude `amplitude` and a seed
+///    drawn from `seed`, the point's grid position and k.
+/// Every start's inputs depend only on results that precede it in this order, so the outcome
+/// does not depend on `jobs` or on the order the processes finish, and an interrupted sweep
+/// resumes start by start (a start is finished when its folder has a summary.json).
 #include <string>
 #include <vector>
 
@@ -57,6 +78,17 @@ struct SweepPost {
   bool empty() const { return command.empty(); }
 };
 
+/// `starts:` of a sweep file (see the file comment).
+struct SweepStarts {
+  bool enabled = false;     ///< a `starts` map was given
+  bool both = false;        ///< chains: both (add the reverse chains) | one
+  bool guess = false;       ///< a start from the task's guess
+  int perturbed = 0;        ///< K perturbed starts
+  int seed = 1;             ///< base seed of the perturbations (>= 0)
+  double amplitude = 0.1;   ///< problem.guess.perturb.amplitude (fraction of each variable's
+                            ///< range over the perturbed guess)
+};
+
 struct SweepConfig {
   std::string file;       ///< the sweep file itself (for messages)
   std::string task;       ///< task file (absolute or relative to the sweep file)
@@ -67,6 +99,7 @@ struct SweepConfig {
   std::vector<std::string> metrics;  ///< extra summary.json paths (or FILE:path) per point
   std::vector<SweepPlot> plots;
   SweepPost post;                    ///< optional per-point post-processing
+  SweepStarts starts;                ///< multi-start per point (off by default)
   /// Write report.html (`dynopt report`: the table's metrics against the first axis, each
   /// point linked to its own report.html, written then, after the post-processing).
   bool report = true;

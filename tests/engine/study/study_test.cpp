@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 
 #include "tests/support/task_fixture.hpp"
 #include "tests/support/test_files.hpp"
@@ -89,4 +90,62 @@ TEST_F(StudyTest, GuessFromAResultFolderAndAFile) {
   EXPECT_NE(buildError(kDi, {"problem.guess.file=" + (d.path / "other.csv").string()})
                 .find("no column names a state or control"),
             std::string::npos);
+}
+
+TEST_F(StudyTest, PerturbedGuessIsSeededSmoothBoundedAndClipped) {
+  TempDir d;
+  LoadedTask t = task(kDi, {"output.dir=" + (d.path / "first").string()});
+  RunOptions ro;
+  ro.log = [](const std::string&) {};
+  const RunOutcome first = runTask(t, reg, ro);
+  ASSERT_EQ(first.exit_code, 0);
+  const std::string res = "problem.guess.result=" + (d.path / "first").string();
+  auto start = [&](const std::vector<std::string>& sets) {
+    Study s(task(kDi, sets), reg, [](const std::string&) {});
+    std::vector<double> z(s.transcription().nlp().numVariables());
+    s.transcription().nlp().startPoint(z.data());
+    return s.transcription().unpack(z.data());
+  };
+  const Trajectory& prev = first.solution.trajectory;
+  const double a = 0.2;
+  const std::string amp = "problem.guess.perturb.amplitude=0.2";
+  const Trajectory p5 = start({res, amp, "problem.guess.perturb.seed=5"});
+  const Trajectory q5 = start({res, amp, "problem.guess.perturb.seed=5"});
+  const Trajectory p6 = start({res, amp, "problem.guess.perturb.seed=6"});
+  ASSERT_EQ(p5.size(), prev.size());
+  EXPECT_EQ(p5.states, q5.states);  // deterministic for a seed
+  EXPECT_EQ(p5.controls, q5.controls);
+  EXPECT_GT((p5.states - p6.states).cwiseAbs().maxCoeff(), 1e-3);  // another seed, another start
+  // each variable moves by at most a x its range over the guess, by a sum of a constant and
+  // one harmonic over the time span (so the differences of a column span a 3-dimensional space)
+  for (const auto* m : {&prev.states, &prev.controls}) {
+    const Eigen::MatrixXd& got = m == &prev.states ? p5.states : p5.controls;
+    for (int c = 0; c < m->cols(); ++c) {
+      const double range = m->col(c).maxCoeff() - m->col(c).minCoeff();
+      const Eigen::VectorXd delta = got.col(c) - m->col(c);
+      EXPECT_LE(delta.cwiseAbs().maxCoeff(), a * range * (1.0 + 1e-12)) << c;
+      EXPECT_GT(delta.cwiseAbs().maxCoeff(), 0.0) << c;
+      const int n = static_cast<int>(prev.time.size());
+      Eigen::MatrixXd basis(n, 3);
+      const double t0 = prev.time.front(), span = prev.time.back() - t0;
+      for (int r = 0; r < n; ++r) {
+        const double w = 2.0 * std::numbers::pi * (prev.time[r] - t0) / span;
+        basis.row(r) << 1.0, std::sin(w), std::cos(w);
+      }
+      // (interior rows: the start point keeps x and v at their fixed initial and final values)
+      const Eigen::MatrixXd B = basis.middleRows(1, n - 2);
+      const Eigen::VectorXd D = delta.segment(1, n - 2);
+      const Eigen::VectorXd fit = B * B.colPivHouseholderQr().solve(D);
+      EXPECT_LT((fit - D).cwiseAbs().maxCoeff(), 1e-9 * range) << c;
+    }
+  }
+  // clipped to the bounds: a huge amplitude ends on them (x in [-10, 10], u unbounded here)
+  const Trajectory big = start({res, "problem.guess.perturb.amplitude=100",
+                                "problem.guess.perturb.seed=5"});
+  EXPECT_LE(big.states.col(0).cwiseAbs().maxCoeff(), 10.0);
+  EXPECT_EQ(big.states.col(0).cwiseAbs().maxCoeff(), 10.0);
+  // without a guess to perturb: an error at the key
+  EXPECT_NE(buildError(kDi, {amp}).find("problem.guess.perturb.amplitude: perturbs a guess file"),
+            std::string::npos)
+      << buildError(kDi, {amp});
 }
