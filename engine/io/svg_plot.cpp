@@ -220,4 +220,154 @@ std::string renderSvgPlot(const SvgPlot& plot) {
   return s.str();
 }
 
+
+namespace {
+
+/// Sequential colour for t in [0, 1]: piecewise-linear through five anchors (dark blue, blue,
+/// teal, green, yellow).
+std::string heatColour(double t) {
+  static const double a[5][3] = {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98},
+                                 {253, 231, 37}};
+  t = std::clamp(std::isfinite(t) ? t : 0.0, 0.0, 1.0) * 4.0;
+  const int i = std::min(3, static_cast<int>(t));
+  const double f = t - i;
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x",
+                static_cast<int>(std::lround(a[i][0] + f * (a[i + 1][0] - a[i][0]))),
+                static_cast<int>(std::lround(a[i][1] + f * (a[i + 1][1] - a[i][1]))),
+                static_cast<int>(std::lround(a[i][2] + f * (a[i + 1][2] - a[i][2]))));
+  return buf;
+}
+
+}  // namespace
+
+std::string renderSvgHeatMap(const SvgHeatMap& m) {
+  const int nc = static_cast<int>(m.x.size()), nr = static_cast<int>(m.y.size());
+  double z0 = 1e300, z1 = -1e300;
+  for (const auto& row : m.z)
+    for (double v : row)
+      if (std::isfinite(v)) z0 = std::min(z0, v), z1 = std::max(z1, v);
+  if (z0 > z1) z0 = 0.0, z1 = 1.0;
+  AxisTicks tz = niceTicks(z0, z1, 5);
+  const bool log = m.log_scale && z0 > 0.0;
+  if (log) {  // 1-2-5 values bracketing [z0, z1]
+    auto below = [](double v) {
+      const double e = std::pow(10.0, std::floor(std::log10(v)));
+      for (double k : {5.0, 2.0, 1.0})
+        if (k * e <= v * (1 + 1e-12)) return k * e;
+      return e;
+    };
+    auto above = [](double v) {
+      const double e = std::pow(10.0, std::floor(std::log10(v)));
+      for (double k : {1.0, 2.0, 5.0, 10.0})
+        if (k * e >= v * (1 - 1e-12)) return k * e;
+      return 10.0 * e;
+    };
+    tz.lo = below(z0);
+    tz.hi = above(z1);
+    if (tz.hi <= tz.lo) tz.hi = 2.0 * tz.lo;
+    tz.values.clear();
+    for (double e = std::pow(10.0, std::floor(std::log10(tz.lo))); e <= tz.hi * 1.0001; e *= 10.0)
+      for (double k : {1.0, 2.0, 5.0})
+        if (k * e >= tz.lo * (1 - 1e-9) && k * e <= tz.hi * (1 + 1e-9)) tz.values.push_back(k * e);
+  }
+  // position of a value along the bar, in [0, 1]
+  const auto frac = [&](double v) {
+    return log ? (std::log(v) - std::log(tz.lo)) / (std::log(tz.hi) - std::log(tz.lo))
+               : (v - tz.lo) / (tz.hi - tz.lo);
+  };
+  const auto label = [&](double v) { return log ? formatSignificant(v, 3) : tickLabel(v, tz); };
+  double ywidth = 0.0;
+  for (double v : m.y) ywidth = std::max(ywidth, textWidth(formatSignificant(v)));
+  double zwidth = 0.0;
+  for (double v : tz.values) zwidth = std::max(zwidth, textWidth(label(v)));
+  const double cw = std::max(52.0, 560.0 / std::max(1, nc));
+  const double ch = std::max(34.0, 300.0 / std::max(1, nr));
+  const double L = 16 + 10 + ywidth + 10, T = 44, B = 80;
+  const double gw = cw * nc, gh = ch * nr;
+  const double barx = L + gw + 24, R = 24 + 18 + 8 + zwidth + 30;
+  const double W = L + gw + R, H = T + gh + B;
+  const auto colour = [&](double v) { return heatColour(frac(v)); };
+  std::ostringstream s;
+  s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << px(W) << "' height='" << px(H)
+    << "' viewBox='0 0 " << px(W) << " " << px(H)
+    << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' "
+       "fill='white'/>\n";
+  s << "<text x='" << px(L + gw / 2) << "' y='24' text-anchor='middle' font-size='15'>"
+    << xmlEscape(m.title) << "</text>\n";
+  // cells: row 0 at the bottom
+  for (int r = 0; r < nr; ++r)
+    for (int c = 0; c < nc; ++c) {
+      const double v = r < static_cast<int>(m.z.size()) && c < static_cast<int>(m.z[r].size())
+                           ? m.z[r][c]
+                           : std::nan("");
+      const double x = L + c * cw, y = T + (nr - 1 - r) * ch;
+      const bool ok = std::isfinite(v);
+      s << "<rect x='" << px(x) << "' y='" << px(y) << "' width='" << px(cw) << "' height='"
+        << px(ch) << "' fill='" << (ok ? colour(v) : std::string("#d0d0d0"))
+        << "' stroke='white'/>\n";
+      const double t = ok ? frac(v) : 1.0;
+      s << "<text x='" << px(x + cw / 2) << "' y='" << px(y + ch / 2 + 4)
+        << "' text-anchor='middle' font-size='10' fill='" << (t < 0.6 ? "white" : "black")
+        << "'>" << (ok ? formatSignificant(v, 3) : std::string("no result")) << "</text>\n";
+    }
+  for (const auto& mk : m.marks) {
+    if (mk.col < 0 || mk.col >= nc || mk.row < 0 || mk.row >= nr) continue;
+    const double cx = L + (mk.col + 0.5) * cw, cy = T + (nr - 1 - mk.row + 0.5) * ch;
+    if (mk.style == 0)
+      s << "<circle cx='" << px(cx) << "' cy='" << px(cy) << "' r='" << px(std::min(cw, ch) * 0.42)
+        << "' fill='none' stroke='#d62728' stroke-width='3'/>\n";
+    else
+      s << "<rect x='" << px(cx - cw / 2 + 3) << "' y='" << px(cy - ch / 2 + 3) << "' width='"
+        << px(cw - 6) << "' height='" << px(ch - 6)
+        << "' fill='none' stroke='white' stroke-width='2' stroke-dasharray='5,3'/>\n";
+  }
+  // axes: grid values as tick labels
+  for (int c = 0; c < nc; ++c)
+    s << "<text x='" << px(L + (c + 0.5) * cw) << "' y='" << px(T + gh + 18)
+      << "' text-anchor='middle'>" << xmlEscape(formatSignificant(m.x[c])) << "</text>\n";
+  for (int r = 0; r < nr; ++r)
+    s << "<text x='" << px(L - 8) << "' y='" << px(T + (nr - 1 - r + 0.5) * ch + 4)
+      << "' text-anchor='end'>" << xmlEscape(formatSignificant(m.y[r])) << "</text>\n";
+  s << "<rect x='" << px(L) << "' y='" << px(T) << "' width='" << px(gw) << "' height='"
+    << px(gh) << "' fill='none' stroke='black'/>\n";
+  s << "<text x='" << px(L + gw / 2) << "' y='" << px(T + gh + 38)
+    << "' text-anchor='middle'>" << xmlEscape(m.xlabel) << "</text>\n";
+  s << "<text transform='translate(18," << px(T + gh / 2) << ") rotate(-90)' text-anchor='middle'>"
+    << xmlEscape(m.ylabel) << "</text>\n";
+  // legend of the marks, below the axis label
+  const double ly = T + gh + 62;
+  s << "<circle cx='" << px(L + 8) << "' cy='" << px(ly - 4)
+    << "' r='6' fill='none' stroke='#d62728' stroke-width='3'/>\n<text x='" << px(L + 20)
+    << "' y='" << px(ly) << "'>" << xmlEscape(m.mark_names.size() > 0 ? m.mark_names[0] : "")
+    << "</text>\n";
+  const double lx2 = L + 30 + textWidth(m.mark_names.size() > 0 ? m.mark_names[0] : "");
+  s << "<rect x='" << px(lx2) << "' y='" << px(ly - 11) << "' width='16' height='14' "
+       "fill='#21918c' stroke='white' stroke-width='2' stroke-dasharray='5,3'/>\n<text x='"
+    << px(lx2 + 22) << "' y='" << px(ly) << "'>"
+    << xmlEscape(m.mark_names.size() > 1 ? m.mark_names[1] : "") << "</text>\n";
+  // colour bar with 1-2-5 ticks
+  const int steps = 40;
+  for (int k = 0; k < steps; ++k) {
+    const double t0 = static_cast<double>(k) / steps;
+    s << "<rect x='" << px(barx) << "' y='" << px(T + gh * (1.0 - t0 - 1.0 / steps))
+      << "' width='18' height='" << px(gh / steps + 0.5) << "' fill='"
+      << heatColour(t0 + 0.5 / steps) << "'/>\n";
+  }
+  s << "<rect x='" << px(barx) << "' y='" << px(T) << "' width='18' height='" << px(gh)
+    << "' fill='none' stroke='black'/>\n";
+  for (double v : tz.values) {
+    const double y = T + gh * (1.0 - frac(v));
+    s << "<line x1='" << px(barx + 18) << "' y1='" << px(y) << "' x2='" << px(barx + 23)
+      << "' y2='" << px(y) << "' stroke='black'/>\n<text x='" << px(barx + 26) << "' y='"
+      << px(y + 4) << "'>" << label(v) << "</text>\n";
+  }
+  s << "<text transform='translate(" << px(W - 10) << "," << px(T + gh / 2)
+    << ") rotate(-90)' text-anchor='middle'>"
+    << xmlEscape(m.zlabel + (log ? std::string("  (log scale)") : axisNote(tz)))
+    << "</text>\n";
+  s << "</svg>\n";
+  return s.str();
+}
+
 }  // namespace dynopt

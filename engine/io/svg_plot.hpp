@@ -14,6 +14,9 @@
 ///
 /// **Layout.** The left margin is the widest tick label plus room for the rotated y label, so
 /// the two never overlap; the legend's width is the longest series name. Text is escaped.
+///
+/// **Heat maps** (`renderSvgHeatMap`): a value per cell of a grid, coloured on a sequential
+/// scale whose colour bar carries the same 1-2-5 ticks, with marked cells (see SvgHeatMap).
 #include <string>
 #include <utility>
 #include <vector>
@@ -59,5 +62,28 @@ struct SvgPlot {
 
 /// The SVG document.
 std::string renderSvgPlot(const SvgPlot& plot);
+
+/// A mark drawn on a heat-map cell.
+struct SvgHeatMark {
+  int col = 0, row = 0;          ///< cell (indices into x and y)
+  int style = 0;                 ///< index into SvgHeatMap::mark_names (0: circle, 1: square)
+};
+
+/// A heat map of z over a grid of x (columns) and y (rows) values: one cell per grid point,
+/// coloured on a sequential scale (dark blue -> yellow) whose colour bar has 1-2-5 ticks
+/// (niceTicks); each cell is labelled with its value (4 significant digits); non-finite z are
+/// grey "no result" cells. Axis tick labels are the grid values (formatSignificant).
+struct SvgHeatMap {
+  std::string title, xlabel, ylabel, zlabel;  ///< labels should name their units
+  std::vector<double> x, y;                   ///< column and row values
+  std::vector<std::vector<double>> z;         ///< z[row][col]
+  std::vector<SvgHeatMark> marks;
+  std::vector<std::string> mark_names = {"minimum", "marked"};  ///< legend of the two styles
+  /// Logarithmic colour scale (positive z only): the bar runs between 1-2-5 values bracketing
+  /// the data and is ticked at every 1, 2 and 5 x 10^k in between.
+  bool log_scale = false;
+};
+
+std::string renderSvgHeatMap(const SvgHeatMap& map);
 
 }  // namespace dynopt

@@ -190,7 +190,7 @@ SweepConfig loadSweepConfig(const std::string& path, const std::vector<std::stri
   }
   checkKeys(path, root, "",
             {"task", "output", "jobs", "axes", "set", "metrics", "plots", "post", "report",
-             "starts"});
+             "starts", "finish"});
   if (!root["task"]) throw InputError(path + ": task: missing (the task file to sweep)");
   const fs::path base = fs::path(path).parent_path();
   cfg.task = scalar(path, root["task"], "task");
@@ -285,6 +285,16 @@ SweepConfig loadSweepConfig(const std::string& path, const std::vector<std::stri
     }
   }
   if (root["starts"]) readStarts(path, root["starts"], cfg.starts);
+  if (root["finish"]) {
+    const YAML::Node fi = root["finish"];
+    checkKeys(path, fi, "finish", {"command"});
+    if (!fi["command"] || !fi["command"].IsSequence() || fi["command"].size() == 0)
+      throw InputError(where(path, fi["command"] ? fi["command"] : fi, "finish.command") +
+                       "expected a non-empty list (argv; {dynopt} and {dir} are substituted)");
+    for (size_t k = 0; k < fi["command"].size(); ++k)
+      cfg.finish.push_back(
+          scalar(path, fi["command"][k], "finish.command[" + std::to_string(k) + "]"));
+  }
   if (root["post"]) {
     const YAML::Node po = root["post"];
     checkKeys(path, po, "post", {"command", "creates"});
@@ -1055,6 +1065,29 @@ void movePointsIntoPointsFolder(const SweepConfig& cfg,
                  moved, cfg.output.c_str());
 }
 
+/// The `finish` command in the sweep folder's parent working directory; its output goes to
+/// OUTPUT/finish.log, a failure is reported.
+void runFinish(const SweepConfig& cfg, const std::string& exe) {
+  std::vector<std::string> args;
+  for (std::string a : cfg.finish) {
+    for (const auto& [key, val] : {std::pair<std::string, std::string>{"{dynopt}", exe},
+                                   std::pair<std::string, std::string>{"{dir}", cfg.output}})
+      for (size_t at = a.find(key); at != std::string::npos; at = a.find(key, at + val.size()))
+        a.replace(at, key.size(), val);
+    args.push_back(a);
+  }
+  const std::string log = (fs::path(cfg.output) / "finish.log").string();
+  const pid_t pid = spawn(std::move(args), log, -1, true);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0)
+    std::fprintf(stderr, "sweep: finish step done (%s)\n", log.c_str());
+  else
+    std::fprintf(stderr, "sweep: the finish step failed (see %s); the table is complete\n",
+                 log.c_str());
+}
+
 /// `{dynopt} report OUTPUT` (the sweep's report.html and the points' reports); a failure is
 /// reported and leaves the table alone.
 void writeReport(const SweepConfig& cfg, const std::string& exe) {
@@ -1144,6 +1177,7 @@ int runSweep(const SweepConfig& cfg, const std::string& exe, bool) {
   if (rank == 0) {
     writeSweepTable(cfg);
     std::fprintf(stderr, "sweep: table written to %s/table.csv\n", cfg.output.c_str());
+    if (!cfg.finish.empty() && !g_interrupted) runFinish(cfg, exe);
     if (cfg.report && !g_interrupted) writeReport(cfg, exe);
   }
   if (g_interrupted) return 3;

@@ -100,6 +100,10 @@ struct SweepConfig {
   std::vector<SweepPlot> plots;
   SweepPost post;                    ///< optional per-point post-processing
   SweepStarts starts;                ///< multi-start per point (off by default)
+  /// Optional command run once in the end, after the table (`finish: {command: [...]}`;
+  /// "{dynopt}" and "{dir}" = the sweep folder are substituted), e.g. a summary of the grid
+  /// (`dynopt speech rate-map {dir}`). A failure is reported and changes nothing else.
+  std::vector<std::string> finish;
   /// Write report.html (`dynopt report`: the table's metrics against the first axis, each
   /// point linked to its own report.html, written then, after the post-processing).
   bool report = true;

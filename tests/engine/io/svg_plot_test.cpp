@@ -8,6 +8,7 @@
 #include <cmath>
 #include <random>
 #include <regex>
+#include <map>
 #include <set>
 
 using namespace dynopt;
@@ -140,4 +141,72 @@ TEST(SvgPlot, LabelsClearOfTicksEscapedAndMinimaMarked) {
   ASSERT_GT(right, 0.0);
   const double label_x = 18.0 + 8.0;  // the rotated label's centre line plus half its height
   EXPECT_LT(label_x, right - longest) << "y label overlaps the tick labels";
+}
+
+TEST(SvgHeatMap, CellsValuesMarksAndAColourBarWithNiceTicks) {
+  SvgHeatMap h;
+  h.title = "energy <map>";
+  h.xlabel = "f (Hz)";
+  h.ylabel = "A (mm)";
+  h.zlabel = "energy per cycle (J)";
+  h.x = {1, 2, 3};
+  h.y = {5, 10};
+  h.z = {{0.05, 0.041, 0.043}, {0.19, std::nan(""), 0.161}};
+  h.marks = {{1, 0, 0}, {2, 1, 0}, {0, 1, 1}};
+  h.mark_names = {"least per A", "largest A within 1 W"};
+  const std::string svg = renderSvgHeatMap(h);
+  EXPECT_NE(svg.find("energy &lt;map&gt;"), std::string::npos);
+  // one filled cell per grid point; the missing one grey and labelled
+  const std::regex cell("<rect x='[0-9.]+' y='[0-9.]+' width='[0-9.]+' height='[0-9.]+' "
+                        "fill='(#[0-9a-f]{6})' stroke='white'/>");
+  std::vector<std::string> fills;
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), cell); it != std::sregex_iterator();
+       ++it)
+    fills.push_back((*it)[1]);
+  ASSERT_EQ(fills.size(), 6u);
+  EXPECT_EQ(fills[1 * 3 + 1], "#d0d0d0");  // rows in order (row 0 at the bottom)
+  EXPECT_NE(svg.find(">no result<"), std::string::npos);
+  // the smallest and largest values get the two ends of the scale (dark blue, yellow side)
+  EXPECT_NE(fills[0 * 3 + 1], fills[1 * 3 + 0]);
+  for (const char* v : {">0.041<", ">0.19<", ">0.161<"})
+    EXPECT_NE(svg.find(v), std::string::npos) << v;
+  // marks: two circles (minima) and one dashed outline, and the legend names them
+  const std::regex circle("<circle [^>]*stroke='#d62728' stroke-width='3'/>");
+  EXPECT_EQ(std::distance(std::sregex_iterator(svg.begin(), svg.end(), circle),
+                          std::sregex_iterator()),
+            3);  // two marks + the legend's
+  EXPECT_NE(svg.find("stroke-dasharray='5,3'/>"), std::string::npos);
+  EXPECT_NE(svg.find(">largest A within 1 W<"), std::string::npos);
+  // colour-bar ticks: a 1-2-5 step covering [0.041, 0.19], labels short and distinct
+  const AxisTicks t = niceTicks(0.041, 0.19, 5);
+  EXPECT_TRUE(niceStep(t.step));
+  for (double v : t.values)
+    EXPECT_NE(svg.find(">" + tickLabel(v, t) + "</text>"), std::string::npos) << v;
+  // axis tick labels are the grid values
+  for (const char* v : {">1<", ">2<", ">3<", ">5<", ">10<"})
+    EXPECT_NE(svg.find(v), std::string::npos) << v;
+}
+
+TEST(SvgHeatMap, LogScaleBarIsTickedAtEvery125Value) {
+  SvgHeatMap h;
+  h.zlabel = "energy (J)";
+  h.x = {3, 4};
+  h.y = {6, 15};
+  h.z = {{0.04, 0.05}, {0.5, 1.15}};
+  h.log_scale = true;
+  const std::string svg = renderSvgHeatMap(h);
+  // the bar runs from 0.02 to 2 (the 1-2-5 values bracketing the data)
+  for (const char* v : {">0.02<", ">0.05<", ">0.1<", ">0.2<", ">0.5<", ">1<", ">2<"})
+    EXPECT_NE(svg.find(v), std::string::npos) << v;
+  EXPECT_EQ(svg.find(">0.01<"), std::string::npos);
+  EXPECT_EQ(svg.find(">5<"), std::string::npos);
+  EXPECT_NE(svg.find("energy (J)  (log scale)"), std::string::npos);
+  // equal ratios get equal distances: 0.1 -> 1 spans the same height as 0.02 -> 0.2
+  const std::regex tick("<text x='[0-9.]+' y='([0-9.]+)'>([0-9.]+)</text>");
+  std::map<std::string, double> y;
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), tick); it != std::sregex_iterator();
+       ++it)
+    y[(*it)[2]] = std::stod((*it)[1]);
+  ASSERT_TRUE(y.count("0.1") && y.count("1") && y.count("0.02") && y.count("0.2"));
+  EXPECT_NEAR(y["0.1"] - y["1"], y["0.02"] - y["0.2"], 0.15);
 }

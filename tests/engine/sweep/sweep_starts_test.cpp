@@ -210,3 +210,31 @@ TEST(SweepStarts, BestIsNeverWorseThanTheSingleStartAndEveryStartIsInTheTable) {
                                                              << again.err;
   EXPECT_EQ(tableWithoutTimes(box.path / "multi" / "table.csv"), want);
 }
+
+TEST(SweepFinish, RunsOnceAfterTheTableInTheSweepFolder) {
+  TempDir box("sweep_finish");
+  box.write("task.yaml", dynopt::testing::doubleIntegratorTask(kTask));
+  box.write("s.yaml", "task: task.yaml\noutput: out\nreport: false\n"
+                      "axes:\n  - {key: problem.time.final, values: [1, 2]}\n"
+                      "finish: {command: [sh, -c, "
+                      "\"wc -l < {dir}/table.csv > {dir}/rows.txt\"]}\n");
+  const auto r = runDynopt(box.path, "sweep s.yaml");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("sweep: finish step done"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(box.path / "out" / "rows.txt"), "3\n");  // the header and two points
+  // a failing step is reported and leaves the exit code alone
+  box.write("f.yaml", "task: task.yaml\noutput: f\nreport: false\n"
+                      "axes:\n  - {key: problem.time.final, values: [1]}\n"
+                      "finish: {command: [sh, -c, \"exit 1\"]}\n");
+  const auto f = runDynopt(box.path, "sweep f.yaml");
+  EXPECT_EQ(f.code, 0) << f.err;
+  EXPECT_NE(f.err.find("the finish step failed"), std::string::npos) << f.err;
+  box.write("b.yaml", "task: task.yaml\noutput: b\n"
+                      "axes:\n  - {key: problem.time.final, values: [1]}\n"
+                      "finish: {command: x}\n");
+  const auto b = runDynopt(box.path, "sweep b.yaml");
+  EXPECT_EQ(b.code, 2) << b.err;
+  EXPECT_NE(b.err.find("b.yaml:5:"), std::string::npos) << b.err;
+  EXPECT_NE(b.err.find("finish.command"), std::string::npos) << b.err;
+  EXPECT_FALSE(fs::exists(box.path / "b"));
+}
