@@ -28,6 +28,10 @@ axes:
 post:
   command: ["{dynopt}", speech, metrics, "{dir}"]
   creates: speech_metrics.json
+# once the table is written: the hypo/hyperspeech map (rate_map.json, energy_map.svg: energy per
+# cycle over f and A, each A's minimum and each f's largest A within 1 W marked)
+finish:
+  command: ["{dynopt}", speech, rate-map, "{dir}", --budget, "1.0"]
 metrics:
   - speech_metrics.json:energy.per_cycle_J
   - speech_metrics.json:energy.per_second_W
