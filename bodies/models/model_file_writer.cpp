@@ -152,6 +152,13 @@ std::string modelToYaml(const ModelDescription& d) {
       }
       ConfigNode n = writeStruct(mc);
       pruneNulls(n);
+      // the passive-stiffness keys only when they differ from De Groote's curve (model files
+      // written before the keys existed stay as they were)
+      const HillMuscleParameters def{};
+      if (mc.params.p.passive_strain_at_max_force == def.passive_strain_at_max_force)
+        n.erase("passive_strain_at_max_force");
+      if (mc.params.p.passive_force_scale == def.passive_force_scale)
+        n.erase("passive_force_scale");
       muscles.push(n);
     }
     ConfigNode defaults = factorDefaults(muscles, fieldKeys<MuscleParamsCfg>());
