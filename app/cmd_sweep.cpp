@@ -24,7 +24,9 @@ constexpr const char* kUsage =
     "takes a share of the chains and rank 0 writes the table.\n"
     "Writes DIR/table.csv, DIR/table.json, one SVG per plot, one result folder per point.\n"
     "--set overrides apply to every point. --jobs N: parallel processes (0 = number of cores,\n"
-    "default: the sweep file's jobs). Exit: 0 all converged, 3 some did not, 2 bad input.\n";
+    "default: the sweep file's jobs). Exit: 0 all converged, 3 some did not, 2 bad input.\n"
+    "Multi-start per point: `starts: {chains: one|both, guess: BOOL, perturbed: K, seed: S,\n"
+    "amplitude: A}` in the sweep file (engine/sweep/sweep.hpp; dynopt describe sweep).\n";
 
 }  // namespace
 

@@ -61,6 +61,8 @@ class Study {
   void buildProblem(const RegistrySet& reg);
   void buildGuess();
   void loadWarmStart();
+  /// problem.guess.perturb applied to the guess read from a file or result (GuessPerturbConfig).
+  void perturbGuess(Trajectory& guess, double amplitude, std::uint64_t seed) const;
   void log(const std::string& line) const;
 
   LoadedTask task_;

@@ -25,6 +25,27 @@
 /// `creates` file, so a resumed sweep post-processes only the points that lack it. A metric or
 /// plot path is a dot path into the point's summary.json, or `FILE:dot.path` into another JSON
 /// file of the point folder (e.g. `speech_metrics.json:energy.per_cycle_J`).
+///
+/// **Multi-start** (`starts:`, off by default; without it a sweep runs exactly as above). Each
+/// point is solved from several starts, each an ordinary run in
+/// `points/<point>.starts/<start>/`, and the point folder becomes a copy of the start with the
+/// lowest objective among those that converged (else of the `chain` start), with `starts.json`
+/// listing every start's status, objective, iterations and warm start, the best start and the
+/// spread (max - min) / min of the converged objectives. The starts:
+///  - `chain`: the warm-start chain above, unchanged (so the multi-start best is never above
+///    the single-start result of the same binary);
+///  - `reverse` (`chains: both`): the chain run back the other way, each point warm-started from
+///    the final (best) result of the point after it in its chain: a point of a chain that goes
+///    up along the axis gets a start from the point above it, and vice versa; the chain's last
+///    point has no reverse start;
+///  - `guess` (`guess: true`): the task's own guess (skipped, status `same_as_chain`, where the
+///    chain start had no warm start);
+///  - `perturbed_1..K` (`perturbed: K`): the better converged of `chain` and `guess` (else the
+///    task's guess) perturbed by `problem.guess.perturb` with amplitude `amplitude` and a seed
+///    drawn from `seed`, the point's grid position and k.
+/// Every start's inputs depend only on results that precede it in this order, so the outcome
+/// does not depend on `jobs` or on the order the processes finish, and an interrupted sweep
+/// resumes start by start (a start is finished when its folder has a summary.json).
 #include <array>
 #include <optional>
 #include <cstddef>
@@ -107,6 +128,48 @@ struct SweepPost {
   void validate(const ConfigChecker& c) const;
 };
 
+/// `starts.chains`: the chain start alone, or also the reverse chains.
+enum class StartChains { One, Both };
+template <>
+struct EnumNames<StartChains> {
+  static constexpr std::array<std::pair<StartChains, std::string_view>, 2> names{
+      {{StartChains::One, "one"}, {StartChains::Both, "both"}}};
+};
+
+/// `starts:` of a sweep file (see the file comment).
+struct SweepStarts {
+  StartChains chains = StartChains::One;
+  bool guess = false;       ///< a start from the task's guess
+  int perturbed = 0;        ///< K perturbed starts
+  int seed = 1;             ///< base seed of the perturbations (>= 0)
+  double amplitude = 0.1;   ///< problem.guess.perturb.amplitude (fraction of each variable's
+                            ///< range over the perturbed guess)
+  template <class V>
+  void visit(V& v) {
+    v("chains", chains, "-", "one: the warm-start chain; both: also the reverse chains");
+    v("guess", guess, "-", "also a start from the task's own guess");
+    v("perturbed", perturbed, "-", "K seeded perturbed starts", {.min = 0, .max = 1000000});
+    v("seed", seed, "-", "base seed of the perturbations", {.min = 0, .max = 1000000});
+    v("amplitude", amplitude, "-",
+      "perturbation size, a fraction of each variable's range over the guess",
+      {.min = 0.0, .min_exclusive = true});
+  }
+
+  bool enabled = false;  ///< a `starts` map was written (derived by loadSweepConfig)
+  bool both = false;     ///< chains == Both (derived)
+};
+
+/// `finish:` of a sweep file: a command run once at the end, after the table.
+struct SweepFinish {
+  std::vector<std::string> command;  ///< argv; "{dynopt}" and "{dir}" (the sweep folder)
+  template <class V>
+  void visit(V& v) {
+    v("command", command, "-",
+      "argv run once after the table ({dynopt} and {dir} = the sweep folder are substituted)");
+  }
+  void validate(const ConfigChecker& c) const;
+};
+
 struct SweepConfig {
   FilePath task;       ///< task file (relative to the sweep file), stored absolute
   std::string output;  ///< sweep folder (relative paths: to the working directory)
@@ -116,6 +179,11 @@ struct SweepConfig {
   std::vector<std::string> metrics;  ///< extra summary.json paths (or FILE:path) per point
   std::vector<SweepPlot> plots;
   SweepPost post;                    ///< optional per-point post-processing
+  SweepStarts starts;                ///< multi-start per point (off by default)
+  /// Optional command run once in the end, after the table (`finish: {command: [...]}`;
+  /// "{dynopt}" and "{dir}" = the sweep folder are substituted), e.g. a summary of the grid
+  /// (`dynopt speech rate-map {dir}`). A failure is reported and changes nothing else.
+  SweepFinish finish;
   /// Write report.html (`dynopt report`: the table's metrics against the first axis, each
   /// point linked to its own report.html, written then, after the post-processing).
   bool report = true;
@@ -131,6 +199,10 @@ struct SweepConfig {
     v("metrics", metrics, "-", "extra table columns: summary.json dot paths or FILE:dot.path");
     v("plots", plots, "-", "one SVG per entry: the metric against the first axis");
     v("post", post, "-", "command run in each finished point (see dynopt sweep --help)");
+    v("starts", starts, "-",
+      "multi-start per point: {chains: one|both, guess, perturbed: K, seed, amplitude} (off "
+      "when absent)");
+    v("finish", finish, "-", "{command: [...]} run once after the table");
     v("report", report, "-", "write report.html (dynopt report) at the end");
   }
   void validate(const ConfigChecker& c) const;

@@ -56,6 +56,11 @@ void SweepPost::validate(const ConfigChecker& c) const {
     c.fail("creates", "missing (the file the command writes in the point folder)");
 }
 
+void SweepFinish::validate(const ConfigChecker& c) const {
+  if (command.empty())
+    c.fail("command", "expected a non-empty list (argv; {dynopt} and {dir} are substituted)");
+}
+
 void SweepConfig::validate(const ConfigChecker& c) const {
   if (axes.empty()) c.fail("axes", "expected a non-empty list");
   size_t points = 1;  // (the product stops at the limit, so it cannot overflow)
@@ -79,6 +84,8 @@ SweepConfig loadSweepConfig(const std::string& path, const std::vector<std::stri
   SweepConfig cfg = readConfig<SweepConfig>(root, ctx);
   cfg.file = path;
   cfg.overrides = overrides;
+  cfg.starts.enabled = root.find("starts") != nullptr;
+  cfg.starts.both = cfg.starts.chains == StartChains::Both;
   if (cfg.output.empty()) cfg.output = "results/" + fs::path(path).stem().string();
   for (auto& ax : cfg.axes) {
     if (ax.label.empty()) ax.label = ax.key;
