@@ -143,7 +143,24 @@ std::string pointName(const SweepConfig& cfg, const std::vector<int>& idx) {
 
 }  // namespace
 
+namespace {
+SweepConfig readSweepConfig(const std::string& path, const std::vector<std::string>& overrides);
+}  // namespace
+
 SweepConfig loadSweepConfig(const std::string& path, const std::vector<std::string>& overrides) {
+  // a conversion yaml-cpp refuses where the reader does not check first (a map as a key, a
+  // list where true/false belongs) is bad input at its mark, not an escaped YAML exception
+  // (exit 1; found by fuzz_sweep)
+  try {
+    return readSweepConfig(path, overrides);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ":" +
+                     std::to_string(e.mark.column + 1) + ": " + e.msg);
+  }
+}
+
+namespace {
+SweepConfig readSweepConfig(const std::string& path, const std::vector<std::string>& overrides) {
   SweepConfig cfg;
   cfg.file = path;
   // the error_code forms: a name the system refuses (too long, a loop) is bad input, not a throw
@@ -276,6 +293,7 @@ SweepConfig loadSweepConfig(const std::string& path, const std::vector<std::stri
   }
   return cfg;
 }
+}  // namespace
 
 std::vector<std::vector<SweepPoint>> sweepChains(const SweepConfig& cfg) {
   std::vector<std::vector<SweepPoint>> chains;
