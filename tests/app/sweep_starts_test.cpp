@@ -2,7 +2,8 @@
 // the option, and on a small double-integrator sweep that the best start is never worse than
 // the single-start sweep, that every start's status and objective are in the table, that the
 // outcome does not depend on the number of jobs, and that an interrupted sweep resumes start
-// by start.
+// by start. (In tests/app/ because it runs the built dynopt: the engine's tests do not, so the
+// sanitized engine-only build of .ci/run needs no executable.)
 #include <gtest/gtest.h>
 
 #include <algorithm>
