@@ -18,6 +18,7 @@
 #include <iostream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -132,6 +133,26 @@ pid_t spawn(std::vector<std::string> args, const std::string& log, int err_fd = 
   if (search_path) execvp(argv[0], argv.data());
   else execv(argv[0], argv.data());
   _exit(127);
+}
+
+/// One child of the sweep's schedulers ended (or the wait was interrupted): the slot `owner`
+/// gave its pid, and its exit code (128 + signal for a signalled child). `slot` is empty when
+/// the wait should be repeated (EINTR, a pid of no slot); `stop` when no child is left.
+struct Reaped {
+  bool stop = false;
+  std::optional<size_t> slot;
+  int code = 0;
+};
+
+Reaped reapChild(std::map<pid_t, size_t>& owner) {
+  int status = 0;
+  const pid_t pid = waitpid(-1, &status, 0);
+  if (pid < 0) return {errno != EINTR, std::nullopt, 0};
+  const auto it = owner.find(pid);
+  if (it == owner.end()) return {};
+  const size_t slot = it->second;
+  owner.erase(it);
+  return {false, slot, WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status)};
 }
 
 pid_t launchPoint(const SweepConfig& cfg, const SweepPoint& p, const std::string& exe,
@@ -274,22 +295,16 @@ int runChains(const SweepConfig& cfg, const std::vector<std::vector<SweepPoint>>
       st[c].running = launchPoint(cfg, p, exe, st[c].last_converged);
       owner[st[c].running] = c;
     }
-    int status = 0;
-    const pid_t pid = waitpid(-1, &status, 0);
-    if (pid < 0) {
-      if (errno == EINTR) continue;
-      break;
-    }
-    const auto it = owner.find(pid);
-    if (it == owner.end()) continue;
-    const size_t c = it->second;
-    owner.erase(it);
+    const Reaped r = reapChild(owner);
+    if (r.stop) break;
+    if (!r.slot) continue;
+    const size_t c = *r.slot;
+    const int code = r.code;
     st[c].running = 0;
     const SweepPoint& p = chains[c][st[c].next];
     if (st[c].posting) {
       st[c].posting = false;
       if (g_interrupted) break;
-      const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
       if (code != 0 || needsPost(cfg, p))
         std::fprintf(stderr, "sweep: post-processing of %s failed (exit %d, see %s.post.log)\n",
                      p.dir.c_str(), code, p.dir.c_str());
@@ -301,7 +316,6 @@ int runChains(const SweepConfig& cfg, const std::vector<std::vector<SweepPoint>>
     }
     json j;
     const bool fin = pointFinished(p.dir, &j);
-    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     if (g_interrupted && !fin) break;
     ++done;
     std::string what;
@@ -630,19 +644,13 @@ int runMultiStart(const SweepConfig& cfg, const std::vector<std::vector<SweepPoi
     }
     for (const auto& n : nodes) all = all && n.done;
     if (all || owner.empty()) break;
-    int status = 0;
-    const pid_t pid = waitpid(-1, &status, 0);
-    if (pid < 0) {
-      if (errno == EINTR) continue;
-      break;
-    }
-    const auto it = owner.find(pid);
-    if (it == owner.end()) continue;
-    Node& n = nodes[it->second];
-    owner.erase(it);
+    const Reaped r = reapChild(owner);
+    if (r.stop) break;
+    if (!r.slot) continue;
+    Node& n = nodes[*r.slot];
     n.pid = 0;
     const SweepPoint& p = chains[n.c][n.j];
-    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    const int code = r.code;
     if (n.kind == Post) {
       if (g_interrupted) break;
       if (code != 0 || needsPost(cfg, p))
