@@ -42,10 +42,11 @@ int cmdTemplate(const Args& args) {
     else if (a == "--speed") o.speed = number(a, value());
     else if (a == "--half-cycle") o.half_cycle = number(a, value());
     else if (a == "--rows") o.rows = static_cast<int>(number(a, value()));
+    else if (a == "--support") o.support_fraction = number(a, value());
     else if (a == "--set") sets.push_back(value());
     else if (!a.empty() && a[0] == '-')
       throw InputError("walk template: unknown option '" + a + "'" +
-                       didYouMean(a, {"-o", "--speed", "--half-cycle", "--rows", "--set"}));
+                       didYouMean(a, {"-o", "--speed", "--half-cycle", "--rows", "--support", "--set"}));
     else if (task_file.empty()) task_file = a;
     else throw InputError("walk template: give one task file");
   }
@@ -85,10 +86,11 @@ int cmdWalk(const Args& args) {
       "walk_angles.svg, walk_excitations.svg.\n"
       "\n"
       "       dynopt walk template TASK.yaml -o GUESS.sto [--speed M_PER_S] [--half-cycle S]\n"
-      "                            [--rows N] [--set KEY=VALUE]...\n\n"
+      "                            [--rows N] [--support FRACTION] [--set KEY=VALUE]...\n\n"
       "Writes a kinematic template of the task's half cycle (sinusoidal joint patterns at a\n"
-      "nominal speed, default 1.3 m/s and 0.55 s; the pelvis height keeps a foot on the\n"
-      "ground), the generated initial guess of a walk (tasks/walk/gait_template.hpp).\n"
+      "nominal speed, default 1.3 m/s and 0.55 s; the pelvis height at which the feet carry\n"
+      "FRACTION of the body weight, default 1; 0 = the lowest sphere 1 mm into the ground),\n"
+      "the generated initial guess of a walk (tasks/walk/gait_template.hpp).\n"
       "Exit codes: 0 ok, 2 bad input.\n";
   if (args.empty() || args[0] == "-h" || args[0] == "--help") {
     std::cout << usage;

@@ -379,6 +379,33 @@ EndpointConstraint buildEndpointBounds(const EndpointBoundsConfig& c, const Goal
   return ec;
 }
 
+EndpointConstraint buildAverageRate(const AverageRateConfig& c, const GoalContext& ctx) {
+  const Plant& plant = *ctx.plant;
+  const Quantity q = single(plant, c.variable, false, false, ctx, "variable");
+  if (q.kind != QuantityKind::State)
+    ctx.fail("variable", "'" + c.variable + "' is not a state: average_rate bounds the mean "
+                         "rate of change of a state");
+  const auto el = plant.endpointLayout();
+  EndpointConstraint ec;
+  ec.name = c.name.empty() ? "average_rate:" + c.variable : c.name;
+  std::vector<LinearRow> rows;
+  // (x_f - x_0) - r (t_f - t_0): >= 0 for r = lower, <= 0 for r = upper
+  const auto row = [&](double r, double lo, double hi) {
+    rows.push_back({0.0, {{el.xf(q.index), 1.0}, {el.x0(q.index), -1.0}, {el.tf(), -r},
+                          {el.t0(), r}}});
+    ec.lower.push_back(lo);
+    ec.upper.push_back(hi);
+  };
+  if (c.lower == c.upper) {
+    row(c.lower, 0.0, 0.0);
+  } else {
+    if (std::isfinite(c.lower)) row(c.lower, 0.0, kInf);
+    if (std::isfinite(c.upper)) row(c.upper, -kInf, 0.0);
+  }
+  ec.fn = makeLinearFunction(el.size(), std::move(rows), ec.name);
+  return ec;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Point constraints
 
@@ -426,6 +453,10 @@ void registerGoals(RegistrySet& reg) {
   ends.add<PeriodicConfig>("periodic",
                            "y_to(tf) = sign * y_from(t0) + offset for a map of states and controls",
                            buildPeriodic);
+  ends.add<AverageRateConfig>("average_rate",
+                              "lower <= (x(tf) - x(t0)) / (tf - t0) <= upper for a state x (e.g. "
+                              "a prescribed mean speed with a free final time)",
+                              buildAverageRate);
   ends.add<EndpointBoundsConfig>("endpoint_value",
                                  "lower <= q <= upper for a state, control, parameter or output "
                                  "at t0 or tf",

@@ -253,7 +253,30 @@ struct EndpointBoundsConfig {
   bool operator==(const EndpointBoundsConfig&) const = default;
 };
 
+/// `{type: average_rate, variable: STATE, lower, upper}`: bounds on the mean rate of change of a
+/// state over the motion, \f$\bar r = (x(t_f) - x(t_0)) / (t_f - t_0)\f$ (unit of the state per
+/// second; e.g. the average forward speed of a walk with a free final time). Imposed as the
+/// linear rows \f$x(t_f) - x(t_0) - r_b (t_f - t_0) \gtrless 0\f$, one per finite bound
+/// \f$r_b\f$ (one equality row when lower = upper), exact because \f$t_f > t_0\f$.
+struct AverageRateConfig {
+  std::string name;
+  std::string variable;
+  double lower = -kInf;
+  double upper = kInf;
+  template <class V>
+  void visit(V& v) {
+    v("name", name, "-", "label (empty = average_rate:<variable>)");
+    v("variable", variable, "-", "state name", {.required = true});
+    v("lower", lower, "state unit/s", "lower bound of (x(tf) - x(t0)) / (tf - t0) (-.inf = none)");
+    v("upper", upper, "state unit/s",
+      "upper bound (.inf = none); lower = upper for an equality (e.g. a prescribed mean speed)");
+  }
+  void validate(const ConfigChecker& c) const { validateBounds(c, lower, upper); }
+  bool operator==(const AverageRateConfig&) const = default;
+};
+
 EndpointConstraint buildPeriodic(const PeriodicConfig& c, const GoalContext& ctx);
+EndpointConstraint buildAverageRate(const AverageRateConfig& c, const GoalContext& ctx);
 EndpointConstraint buildEndpointBounds(const EndpointBoundsConfig& c, const GoalContext& ctx);
 
 // ------------------------------------------------------------------------------------------

@@ -43,6 +43,8 @@ Trajectory gaitTemplate(const MusculoskeletalSetup& setup, const GaitTemplateOpt
   if (o.rows < 3) throw InputError("walk template: need at least 3 rows");
   if (!(o.half_cycle > 0.0) || !(o.speed > 0.0))
     throw InputError("walk template: the half cycle and the speed must be positive");
+  if (!(o.support_fraction >= 0.0 && o.support_fraction <= 5.0))
+    throw InputError("walk template: the support fraction must be in [0, 5] body weights");
   const auto& plant = *setup.plant;
   Trajectory tr;
   tr.state_names = plant.stateNames();
@@ -86,21 +88,52 @@ Trajectory gaitTemplate(const MusculoskeletalSetup& setup, const GaitTemplateOpt
       }
     }
   }
-  // the pelvis height that puts the lowest sphere `penetration` below the ground
+  // first the pelvis height that puts the lowest sphere `penetration` below the ground
   std::vector<std::string> clear;
   for (const auto& name : plant.outputNames())
     if (name.rfind("contact_clearance/", 0) == 0) clear.push_back(name);
   if (clear.empty()) throw InputError("walk template: the model has no contact spheres");
   const auto c = evaluateOutputs(plant, tr, clear);  // at pelvis height 0
+  std::vector<double> touch(n);
   for (int k = 0; k < n; ++k) {
     double lowest = c[0][k];
     for (const auto& s : c) lowest = std::min(lowest, s[k]);
-    tr.states(k, ty) = -lowest - o.penetration;
+    touch[k] = -lowest;
+    tr.states(k, ty) = touch[k] - o.penetration;
   }
   const double h = T / (n - 1);
-  for (int k = 0; k < n; ++k) {  // periodic: rows 0 and n-1 are the same instant
-    const int a = k == 0 ? n - 2 : k - 1, b = k == n - 1 ? 1 : k + 1;
-    tr.states(k, vty) = (tr.states(b, ty) - tr.states(a, ty)) / (2.0 * h);
+  const auto heightSpeed = [&] {
+    for (int k = 0; k < n; ++k) {  // periodic: rows 0 and n-1 are the same instant
+      const int a = k == 0 ? n - 2 : k - 1, b = k == n - 1 ? 1 : k + 1;
+      tr.states(k, vty) = (tr.states(b, ty) - tr.states(a, ty)) / (2.0 * h);
+    }
+  };
+  heightSpeed();
+  if (o.support_fraction > 0.0) {
+    // then, per row, the height at which the feet carry support_fraction of the body weight:
+    // a bisection between 'just touching' and 50 mm into the ground (the vertical force falls
+    // as the pelvis rises) at the current height speeds, relaxed by 1/2 and repeated, as the
+    // contact damping depends on those speeds (the central differences of the heights), until
+    // the force is within 1e-6 of the target at every row (or 50 passes)
+    const double weight =
+        o.support_fraction * plant.totalMass() * setup.skeleton.gravity().norm();
+    std::vector<double> lo(n), hi(n), old(n);
+    for (int pass = 0; pass < 50; ++pass) {
+      for (int k = 0; k < n; ++k)
+        lo[k] = touch[k] - 0.05, hi[k] = touch[k] + 1e-3, old[k] = tr.states(k, ty);
+      for (int it = 0; it < 60; ++it) {
+        for (int k = 0; k < n; ++k) tr.states(k, ty) = 0.5 * (lo[k] + hi[k]);
+        const auto f = evaluateOutputs(plant, tr, {"grf/total/y"});
+        for (int k = 0; k < n; ++k) (f[0][k] > weight ? lo[k] : hi[k]) = tr.states(k, ty);
+      }
+      for (int k = 0; k < n; ++k)
+        tr.states(k, ty) = pass == 0 ? tr.states(k, ty) : 0.5 * (old[k] + tr.states(k, ty));
+      heightSpeed();
+      const auto f = evaluateOutputs(plant, tr, {"grf/total/y"});
+      double worst = 0.0;
+      for (int k = 0; k < n; ++k) worst = std::max(worst, std::abs(f[0][k] - weight));
+      if (worst <= 1e-6 * weight) break;
+    }
   }
   return tr;
 }

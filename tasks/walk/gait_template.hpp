@@ -14,8 +14,9 @@
 ///  - every other coordinate 0 (pelvis tilt, lumbar, 3-D rotations, subtalar, mtp).
 ///
 /// **Pelvis.** Forward position \f$x = v\,t\f$ (`speed`); height per row such that the
-/// lowest contact sphere of both feet is `penetration` below the ground (the body always
-/// stands on a foot). Speeds \f$\dot q\f$: exact derivatives of the patterns; of the pelvis
+/// total vertical ground force equals `support_fraction` times the body weight (its mean over
+/// a walking cycle; the body always stands on a foot), or, with `support_fraction` 0, such
+/// that the lowest contact sphere of both feet is `penetration` below the ground. Speeds \f$\dot q\f$: exact derivatives of the patterns; of the pelvis
 /// height, periodic central differences over the half cycle (its height repeats after T by
 /// the symmetry).
 ///
@@ -30,7 +31,8 @@ struct GaitTemplateOptions {
   double speed = 1.3;          ///< m/s
   double half_cycle = 0.55;    ///< s (right heel strike to left heel strike)
   int rows = 56;               ///< rows over [0, half_cycle], >= 3
-  double penetration = 1e-3;   ///< m
+  double penetration = 1e-3;   ///< m (support_fraction 0 only)
+  double support_fraction = 1.0;  ///< vertical ground force / body weight (0: use penetration)
   double activation = 0.05;    ///< activations, excitations, tendon forces (normalised)
 };
 

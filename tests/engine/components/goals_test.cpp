@@ -10,6 +10,7 @@
 
 #include <Eigen/Dense>
 
+#include "engine/core/names.hpp"
 #include "engine/function/derivative_check.hpp"
 #include "engine/solver/ipopt_solver.hpp"
 #include "engine/transcription/collocation.hpp"
@@ -105,6 +106,39 @@ TEST_F(GoalsTest, EndpointValueConstraintAndCost) {
   EXPECT_NEAR(s.cost_terms[1].second, -s.trajectory.states(s.trajectory.size() - 1, 0), 1e-10);
   // min int u^2 - x(1): x(1) = 1/12 maximises -(12 x^2) + x, J = -1/48
   EXPECT_NEAR(s.objective, -1.0 / 48.0, 1e-8);
+}
+
+TEST_F(GoalsTest, AverageRateKnownAnswers) {
+  // rest to rest over a distance D in time T costs 12 D^2 / T^3 (x'' = u, min int u^2)
+  const std::string rate = "problem.endpoint_constraints=[{type: average_rate, variable: x, ";
+  // fixed T = 2 s and a mean rate of 0.5 m/s: D = 1 m, J = 1.5
+  Solution s = solve(kDi, {"problem.final={v: 0.0}", "problem.time.final=2.0",
+                           rate + "lower: 0.5, upper: 0.5}]"});
+  EXPECT_TRUE(s.converged) << s.status;
+  EXPECT_NEAR(s.objective, 1.5, 1e-7);
+  EXPECT_NEAR(s.trajectory.states(s.trajectory.size() - 1, 0), 1.0, 1e-8);
+  // free T in [1, 4] s at 0.5 m/s: J = 12 (T/2)^2 / T^3 = 3 / T, least at T = 4 s (D = 2 m)
+  s = solve(kDi, {"problem.final={v: 0.0}", "problem.time.final=[1.0, 4.0]",
+                  rate + "lower: 0.5, upper: 0.5}]"});
+  EXPECT_TRUE(s.converged) << s.status;
+  EXPECT_NEAR(s.objective, 0.75, 1e-6);
+  EXPECT_NEAR(s.trajectory.time.back(), 4.0, 1e-6);
+  EXPECT_NEAR(s.trajectory.states(s.trajectory.size() - 1, 0), 2.0, 1e-6);
+  // an inequality: T = 2 s, min 1.5 D^2 - 9 D wants D = 3 m (1.5 m/s); rate <= 1 m/s stops it
+  // at D = 2 m, J = 6 - 18 = -12; the lower bound 0.25 m/s is inactive
+  s = solve(kDi, {"problem.final={v: 0.0}", "problem.time.final=2.0",
+                  rate + "lower: 0.25, upper: 1.0, name: speed}]",
+                  "problem.costs[1]={type: endpoint_value, variable: x, weight: -9.0}"});
+  EXPECT_TRUE(s.converged) << s.status;
+  EXPECT_NEAR(s.objective, -12.0, 1e-6);
+  EXPECT_NEAR(s.trajectory.states(s.trajectory.size() - 1, 0), 2.0, 1e-6);
+  // errors at their key
+  EXPECT_NE(err({"problem.endpoint_constraints=[{type: average_rate, variable: u, upper: 1.0}]"})
+                .find("problem.endpoint_constraints[0].variable: 'u' is not a state"),
+            std::string::npos);
+  EXPECT_NE(err({rate + "lower: 2.0, upper: 1.0}]"}).find("problem.endpoint_constraints[0]"),
+            std::string::npos);
+  EXPECT_NE(err({rate + "}]"}).find("give a finite lower and/or upper bound"), std::string::npos);
 }
 
 TEST_F(GoalsTest, PathBoundOnAPlantOutput) {
@@ -437,4 +471,30 @@ TEST_F(GoalsTest, PeriodicMapPatternsAreCheckedAtTheirKey) {
   EXPECT_NEAR(s.objective, 12.0, 1e-7);
   const auto& t = s.trajectory;
   EXPECT_NEAR(t.controls(t.size() - 1, 0), -t.controls(0, 0), 1e-8);
+}
+
+TEST(AverageRate, RowsAndDerivativesOnTheEndpointLayout) {
+  // the rows x_f - x_0 - r (t_f - t_0) at a random endpoint input; linear, so FD-exact
+  const PlantPtr plant = known::makeIntegrators({"a"});
+  GoalContext ctx;
+  ctx.plant = plant.get();
+  AverageRateConfig c;
+  c.variable = "x/a";
+  c.lower = 0.5;
+  c.upper = 2.0;
+  const EndpointConstraint ec = buildAverageRate(c, ctx);
+  const auto el = plant->endpointLayout();
+  ASSERT_EQ(ec.fn->numOutputs(), 2);
+  const std::vector<double> e = dynopt::testing::randomPoint(el.size(), -1.0, 2.0, 7);
+  std::vector<double> y(2);
+  ec.fn->eval(nullptr, e.data(), y.data());
+  const int x = indexOf(plant->stateNames(), "x/a");
+  const double d = e[el.xf(x)] - e[el.x0(x)], T = e[el.tf()] - e[el.t0()];
+  EXPECT_NEAR(y[0], d - 0.5 * T, 1e-14);
+  EXPECT_NEAR(y[1], d - 2.0 * T, 1e-14);
+  EXPECT_EQ(ec.lower, (std::vector<double>{0.0, -kInf}));
+  EXPECT_EQ(ec.upper, (std::vector<double>{kInf, 0.0}));
+  dynopt::testing::expectDerivativesOk(*ec.fn, e);
+  c.upper = 0.5;  // an equality: one row
+  EXPECT_EQ(buildAverageRate(c, ctx).fn->numOutputs(), 1);
 }

@@ -21,6 +21,27 @@ using namespace dynopt;
 using namespace dynopt::tasks;
 namespace fs = std::filesystem;
 
+TEST(GaitTemplate, ThePelvisHeightCarriesTheBodyWeight) {
+  REQUIRE_MODEL(dynopt::testing::kPlanarModel);
+  const auto setup = loadMusculoskeletalSetup(dynopt::testing::kPlanarModel.string(), {});
+  GaitTemplateOptions o;  // support_fraction 1 by default
+  const Trajectory tr = gaitTemplate(setup, o);
+  const double weight = setup.plant->totalMass() * 9.80665;
+  const auto f = evaluateOutputs(*setup.plant, tr, {"grf/total/y"})[0];
+  for (int k = 0; k < tr.size(); ++k) EXPECT_NEAR(f[k], weight, 1e-6 * weight) << k;
+  o.support_fraction = 0.5;
+  const Trajectory half = gaitTemplate(setup, o);
+  const auto g = evaluateOutputs(*setup.plant, half, {"grf/total/y"})[0];
+  for (int k = 0; k < half.size(); ++k) {
+    EXPECT_NEAR(g[k], 0.5 * weight, 1e-6 * weight) << k;
+    // less load, less penetration: the pelvis is higher
+    EXPECT_GT(half.states(k, indexOf(half.state_names, "q/pelvis_ty")),
+              tr.states(k, indexOf(tr.state_names, "q/pelvis_ty")));
+  }
+  o.support_fraction = -1.0;
+  EXPECT_THROW(gaitTemplate(setup, o), InputError);
+}
+
 TEST(GaitTemplate, KinematicsOfThePlanarTemplate) {
   REQUIRE_MODEL(dynopt::testing::kPlanarModel);
   const auto setup = loadMusculoskeletalSetup(dynopt::testing::kPlanarModel.string(), {});
@@ -29,6 +50,7 @@ TEST(GaitTemplate, KinematicsOfThePlanarTemplate) {
   o.half_cycle = 0.5;
   o.rows = 101;
   o.penetration = 2e-3;
+  o.support_fraction = 0.0;  // the height from the penetration
   const Trajectory tr = gaitTemplate(setup, o);
   ASSERT_EQ(tr.size(), 101);
   EXPECT_EQ(tr.state_names, setup.plant->stateNames());
