@@ -84,6 +84,8 @@ struct MusculoskeletalPlantOptions {
   std::vector<std::string> rigid_tendons;
   /// Passive fibre force of the matched muscles scaled (default: none).
   PassiveScalingOptions passive_scaling;
+  /// Penetration smoothing width of every contact (m); 0 keeps the model file's values.
+  double contact_smoothing = 0.0;
 
   template <class V>
   void visit(V& v) {
@@ -113,6 +115,12 @@ struct MusculoskeletalPlantOptions {
     v("passive_scaling", passive_scaling, "-",
       "{muscles: [globs], factor: x}: the matched muscles' passive fibre force (De Groote "
       "curve) times x");
+    v("contact_smoothing", contact_smoothing, "m",
+      "penetration smoothing width w of every ground contact, replacing the model file's "
+      "(bodies/contact/ground_contact.hpp: the normal force is k (w ln(1 + e^(delta/w)))^n, so a "
+      "wider w reaches a few w above the ground, e.g. a first stage of a walk whose feet must "
+      "find the ground); 0 = the model's values",
+      {.min = 0.0});
   }
   /// Cross-field checks: no empty globs; acceleration_bound (other than its default) only with
   /// implicit_multibody.

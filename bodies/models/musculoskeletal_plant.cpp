@@ -118,7 +118,9 @@ MusculoskeletalPlant::MusculoskeletalPlant(const ModelDescription& model,
         (c->rigid[m] ? 0 : 2 + 2 * static_cast<int>(c->paths[m]->spannedCoordinates().size())));
   std::map<std::string, int> group_index;
   for (const auto& cs : model.contacts) {
-    c->contacts.emplace_back(cs.parameters);
+    auto params = cs.parameters;
+    if (opt.contact_smoothing > 0.0) params.penetration_smoothing = opt.contact_smoothing;
+    c->contacts.emplace_back(params);
     c->contact_body.push_back(c->skel.bodyIndex(cs.body));
     c->contact_loc.push_back(cs.location);
     c->contact_names.push_back(cs.name);

@@ -324,6 +324,36 @@ TEST(MusculoskeletalPlant, PassiveScalingEqualsTheModelKeyAndKeepsExactDerivativ
   }
 }
 
+TEST(MusculoskeletalPlant, ContactSmoothingEqualsTheModelKeyAndKeepsExactDerivatives) {
+  // plant option contact_smoothing 2 mm = every contact's penetration_smoothing 2 mm in the
+  // model; the wider onset carries load above the ground, where the model's does not
+  ModelDescription keyed = smallModel();
+  for (auto& c : keyed.contacts) c.parameters.penetration_smoothing = 2e-3;
+  MusculoskeletalPlantOptions o;
+  o.contact_smoothing = 2e-3;
+  MusculoskeletalPlant a(smallModel(), smallPaths(), o), b(keyed, smallPaths(), {}),
+      plain(smallModel(), smallPaths(), {});
+  const std::vector<std::string> names = {"grf/total/y", "grf/total/x"};
+  const auto fa = a.outputs(names), fb = b.outputs(names), fp = plain.outputs(names);
+  auto wa = fa->createWorkspace(), wb = fb->createWorkspace(), wp = fp->createWorkspace();
+  bool wider = false;
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    const auto w = randomState(a, seed);
+    double ya[2], yb[2], yp[2];
+    fa->eval(wa.get(), w.data(), ya);
+    fb->eval(wb.get(), w.data(), yb);
+    fp->eval(wp.get(), w.data(), yp);
+    EXPECT_EQ(ya[0], yb[0]) << "seed " << seed;
+    EXPECT_EQ(ya[1], yb[1]) << "seed " << seed;
+    wider = wider || ya[0] > yp[0];
+    const auto r = checkPointFunction(*a.dynamics(), w, 1e-6, 1e-6);
+    EXPECT_TRUE(r.ok(1e-6)) << r.max_error << " at " << r.worst << " missing " << r.missing;
+    const auto ro = checkPointFunction(*fa, w, 1e-6, 1e-6);
+    EXPECT_TRUE(ro.ok(1e-6)) << ro.max_error << " at " << ro.worst;
+  }
+  EXPECT_TRUE(wider) << "the wider onset never raised the vertical force";
+}
+
 TEST(MusculoskeletalPlant, FunctionsAreThreadSafeWithOwnWorkspaces) {
   // The functions keep all scratch in their workspaces (multiple shooting integrates intervals
   // on threads sharing one function object): two threads evaluating different states with
