@@ -86,6 +86,10 @@ struct MusculoskeletalPlantOptions {
   PassiveScalingOptions passive_scaling;
   /// Penetration smoothing width of every contact (m); 0 keeps the model file's values.
   double contact_smoothing = 0.0;
+  /// Bhargava 2004 smoothing widths: shortening/lengthening switch (m/s) and the clamp of
+  /// negative total power (W per kg of muscle); 0 keeps bhargava2004_metabolics.hpp's.
+  double metabolic_velocity_smoothing = 0.0;
+  double metabolic_power_smoothing = 0.0;
 
   template <class V>
   void visit(V& v) {
@@ -120,6 +124,14 @@ struct MusculoskeletalPlantOptions {
       "(bodies/contact/ground_contact.hpp: the normal force is k (w ln(1 + e^(delta/w)))^n, so a "
       "wider w reaches a few w above the ground, e.g. a first stage of a walk whose feet must "
       "find the ground); 0 = the model's values",
+      {.min = 0.0});
+    v("metabolic_velocity_smoothing", metabolic_velocity_smoothing, "m/s",
+      "bhargava2004: width of the tanh switch between the shortening and lengthening heat "
+      "rates in the fibre velocity (bhargava2004_metabolics.hpp; 0 = its 1e-3 m/s)",
+      {.min = 0.0});
+    v("metabolic_power_smoothing", metabolic_power_smoothing, "W/kg",
+      "bhargava2004: softplus width, per kg of muscle, of the clamp that keeps each muscle's "
+      "total rate >= 0 (0 = its 0.01 W/kg)",
       {.min = 0.0});
   }
   /// Cross-field checks: no empty globs; acceleration_bound (other than its default) only with

@@ -152,6 +152,16 @@ MusculoskeletalPlant::MusculoskeletalPlant(const ModelDescription& model,
                                 ? opt.metabolic_model
                                 : metabolicModelNamed(model.metabolics.model);
   c->umberger = mm == MetabolicModel::Umberger2003;
+  if (opt.metabolic_velocity_smoothing > 0.0 || opt.metabolic_power_smoothing > 0.0) {
+    if (c->umberger)
+      throw InputError("metabolic_velocity_smoothing: the metabolic smoothing options are "
+                       "for bhargava2004 (the model uses umberger2003)");
+    Bhargava2004Parameters bp = c->bhargava.parameters();
+    if (opt.metabolic_velocity_smoothing > 0.0)
+      bp.velocity_smoothing = opt.metabolic_velocity_smoothing;
+    if (opt.metabolic_power_smoothing > 0.0) bp.power_smoothing = opt.metabolic_power_smoothing;
+    c->bhargava = Bhargava2004Metabolics(bp);
+  }
   c->basal = model.metabolics.basal_rate * c->skel.totalMass();
 
   // variables

@@ -354,6 +354,32 @@ TEST(MusculoskeletalPlant, ContactSmoothingEqualsTheModelKeyAndKeepsExactDerivat
   EXPECT_TRUE(wider) << "the wider onset never raised the vertical force";
 }
 
+TEST(MusculoskeletalPlant, MetabolicSmoothingOptionsWidenTheSwitchesWithExactDerivatives) {
+  // wider Bhargava switches (velocity 0.05 m/s, power clamp 1 W/kg) change the metabolic rate
+  // only near the switches, keep exact derivatives, and are refused with umberger2003
+  MusculoskeletalPlantOptions o;
+  o.metabolic_velocity_smoothing = 0.05;
+  o.metabolic_power_smoothing = 1.0;
+  MusculoskeletalPlant a(smallModel(), smallPaths(), o), plain(smallModel(), smallPaths(), {});
+  const std::vector<std::string> names = {"metabolic_rate", "metabolic_rate_with_basal"};
+  const auto fa = a.outputs(names), fp = plain.outputs(names);
+  auto wa = fa->createWorkspace(), wp = fp->createWorkspace();
+  bool differs = false;
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    const auto w = randomState(a, seed);
+    double ya[2], yp[2];
+    fa->eval(wa.get(), w.data(), ya);
+    fp->eval(wp.get(), w.data(), yp);
+    differs = differs || ya[0] != yp[0];
+    EXPECT_NEAR(ya[1] - ya[0], yp[1] - yp[0], 1e-12);  // the basal rate is untouched
+    const auto r = checkPointFunction(*fa, w, 1e-6, 1e-6);
+    EXPECT_TRUE(r.ok(1e-6)) << r.max_error << " at " << r.worst << " missing " << r.missing;
+  }
+  EXPECT_TRUE(differs) << "the smoothing options changed nothing";
+  o.metabolic_model = MetabolicModel::Umberger2003;
+  EXPECT_THROW(MusculoskeletalPlant(smallModel(), smallPaths(), o), InputError);
+}
+
 TEST(MusculoskeletalPlant, FunctionsAreThreadSafeWithOwnWorkspaces) {
   // The functions keep all scratch in their workspaces (multiple shooting integrates intervals
   // on threads sharing one function object): two threads evaluating different states with
