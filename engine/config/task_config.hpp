@@ -150,8 +150,10 @@ struct GuessConfig {
     v("values", values, "SI", "constant guesses: variable name or glob -> value");
     v("nlp_point", nlp_point, "-",
       "nlp_point.csv of an earlier run of the same task and mesh: Ipopt starts from its "
-      "variables and multipliers (warm_start_init_point); used only when every variable and "
-      "constraint name matches, else the run says why and starts from the guess above");
+      "variables and multipliers (warm_start_init_point); used only when every variable name "
+      "matches, else the run says why and starts from the guess above; constraint multipliers "
+      "are matched by name (0 for a constraint the point lacks, e.g. after removing a "
+      "prescribed speed)");
     v("perturb", perturb, "-",
       "{amplitude, seed}: seeded smooth perturbation of the file/result guess (multi-start)");
   }

@@ -1,6 +1,8 @@
 /// \file nlp_point_io.cpp
 #include "engine/io/nlp_point_io.hpp"
 
+#include <unordered_map>
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -108,20 +110,35 @@ NamedNlpPoint readNlpPoint(const std::filesystem::path& file) {
 }
 
 std::string nlpPointMismatch(const NamedNlpPoint& p, const Nlp& nlp) {
-  const int n = nlp.numVariables(), m = nlp.numConstraints();
-  if (static_cast<int>(p.variables.size()) != n || static_cast<int>(p.constraints.size()) != m)
-    return "it has " + std::to_string(p.variables.size()) + " variables and " +
-           std::to_string(p.constraints.size()) + " constraints, this NLP " + std::to_string(n) +
-           " and " + std::to_string(m) + " (another mesh or task?)";
+  const int n = nlp.numVariables();
+  if (static_cast<int>(p.variables.size()) != n)
+    return "it has " + std::to_string(p.variables.size()) + " variables, this NLP " +
+           std::to_string(n) + " (another mesh or task?)";
   for (int j = 0; j < n; ++j)
     if (p.variables[j] != nlp.variableName(j))
       return "variable " + std::to_string(j) + " is '" + p.variables[j] + "' there and '" +
              nlp.variableName(j) + "' here";
-  for (int i = 0; i < m; ++i)
-    if (p.constraints[i] != nlp.constraintName(i))
-      return "constraint " + std::to_string(i) + " is '" + p.constraints[i] + "' there and '" +
-             nlp.constraintName(i) + "' here";
   return "";
+}
+
+int alignConstraints(NamedNlpPoint& p, const Nlp& nlp) {
+  const int m = nlp.numConstraints();
+  std::unordered_map<std::string, double> by_name;
+  for (size_t i = 0; i < p.constraints.size(); ++i)
+    by_name.emplace(p.constraints[i], p.point.lambda[i]);
+  std::vector<double> lambda(m, 0.0);
+  std::vector<std::string> names(m);
+  int matched = 0;
+  for (int i = 0; i < m; ++i) {
+    names[i] = nlp.constraintName(i);
+    if (auto it = by_name.find(names[i]); it != by_name.end()) {
+      lambda[i] = it->second;
+      ++matched;
+    }
+  }
+  p.point.lambda = std::move(lambda);
+  p.constraints = std::move(names);
+  return matched;
 }
 
 }  // namespace dynopt

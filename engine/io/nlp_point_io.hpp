@@ -13,7 +13,9 @@
 /// ```
 /// The name is the rest of the line (it may hold commas). Values are in the solver's (scaled)
 /// variables: the point belongs to one transcription of one task, and is used only when every
-/// variable and constraint name matches the NLP it is loaded into.
+/// variable name matches the NLP it is loaded into. Constraints are matched by name: a
+/// constraint of the NLP that the point lacks starts with multiplier 0, one that the NLP lacks
+/// is dropped (e.g. a continuation step that removes a prescribed speed).
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -35,7 +37,11 @@ std::string nlpPointCsv(const NamedNlpPoint& p, const std::string& task_name);
 /// g rows, no rows).
 NamedNlpPoint readNlpPoint(const std::filesystem::path& file);
 
-/// Why `p` cannot start `nlp` ("" when every name and size matches).
+/// Why `p` cannot start `nlp` ("" when every variable name matches, in order).
 std::string nlpPointMismatch(const NamedNlpPoint& p, const Nlp& nlp);
+
+/// Reorders p's constraint multipliers onto nlp's constraints by name (0 for a constraint p
+/// lacks; p's constraints that nlp lacks are dropped); returns how many names matched.
+int alignConstraints(NamedNlpPoint& p, const Nlp& nlp);
 
 }  // namespace dynopt

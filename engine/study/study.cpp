@@ -256,9 +256,17 @@ void Study::loadWarmStart() {
     log("dynopt: " + key + " not used: " + why + "; starting from the guess");
     return;
   }
+  const size_t there = p.constraints.size();
+  const int matched = alignConstraints(p, transcription_->nlp());
+  const int m = transcription_->nlp().numConstraints();
   warm_start_ = std::move(p.point);
   guess_source_ += " (warm start: variables and multipliers of " + g.nlp_point.path + ")";
-  log("dynopt: warm start from " + g.nlp_point.path + " (Ipopt's variables and multipliers)");
+  std::string which = "Ipopt's variables and multipliers";
+  if (matched != m || static_cast<size_t>(matched) != there)
+    which += "; constraints by name: " + std::to_string(matched) + " of " + std::to_string(m) +
+             " matched, the others start at 0, " + std::to_string(there - matched) +
+             " of the point's dropped";
+  log("dynopt: warm start from " + g.nlp_point.path + " (" + which + ")");
 }
 
 void Study::perturbGuess(Trajectory& tr, double amplitude, std::uint64_t seed) const {

@@ -123,6 +123,22 @@ TEST_F(StudyTest, WarmStartFromTheNlpPointOfAnEarlierRun) {
   for (const auto& l : lines) said = said || l.find("nlp_point not used") != std::string::npos;
   EXPECT_TRUE(said);
   EXPECT_GT(other.solution.iterations, 1);
+  // one constraint more (an inactive mean-speed bound): the variables match, so the point is
+  // used; the multipliers go over by constraint name and the new one starts at 0
+  lines.clear();
+  const RunOutcome more = dynopt::testing::runTaskText(
+      reg, text, t.path / "more",
+      {bounded, point,
+       "problem.endpoint_constraints=[{type: average_rate, variable: x, lower: 0.5}]"},
+      keep);
+  ASSERT_TRUE(more.solution.converged);
+  said = false;
+  for (const auto& l : lines)
+    said = said || l.find("constraints by name: 40 of 41 matched, the others start at 0, 0 of "
+                          "the point's dropped") != std::string::npos;
+  EXPECT_TRUE(said) << ::testing::PrintToString(lines);
+  EXPECT_LE(more.solution.iterations, 1) << "cold start: " << cold.solution.iterations;
+  EXPECT_NEAR(more.solution.objective, cold.solution.objective, 1e-9);
   // output.write_nlp_point: false writes none
   dynopt::testing::runTaskText(reg, text, t.path / "none", {bounded, "output.write_nlp_point=false"});
   EXPECT_FALSE(fs::exists(t.path / "none" / "nlp_point.csv"));
