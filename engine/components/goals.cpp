@@ -379,6 +379,17 @@ EndpointConstraint buildEndpointBounds(const EndpointBoundsConfig& c, const Goal
   return ec;
 }
 
+void AverageRateConfig::validate(const ConfigChecker& c) const {
+  if (!value) return validateBounds(c, lower, upper);
+  if (!std::isfinite(*value)) c.fail("value", "must be a finite number");
+  if (c.given("lower") || c.given("upper"))
+    c.fail("value", "give either value or lower/upper, not both");
+}
+
+std::pair<double, double> AverageRateConfig::range() const {
+  return value ? std::pair{*value, *value} : std::pair{lower, upper};
+}
+
 EndpointConstraint buildAverageRate(const AverageRateConfig& c, const GoalContext& ctx) {
   const Plant& plant = *ctx.plant;
   const Quantity q = single(plant, c.variable, false, false, ctx, "variable");
@@ -396,11 +407,12 @@ EndpointConstraint buildAverageRate(const AverageRateConfig& c, const GoalContex
     ec.lower.push_back(lo);
     ec.upper.push_back(hi);
   };
-  if (c.lower == c.upper) {
-    row(c.lower, 0.0, 0.0);
+  const auto [lower, upper] = c.range();
+  if (lower == upper) {
+    row(lower, 0.0, 0.0);
   } else {
-    if (std::isfinite(c.lower)) row(c.lower, 0.0, kInf);
-    if (std::isfinite(c.upper)) row(c.upper, -kInf, 0.0);
+    if (std::isfinite(lower)) row(lower, 0.0, kInf);
+    if (std::isfinite(upper)) row(upper, -kInf, 0.0);
   }
   ec.fn = makeLinearFunction(el.size(), std::move(rows), ec.name);
   return ec;

@@ -19,6 +19,7 @@
 /// Point constraints: `bounds` (lower <= q <= upper at one normalised time tau = `at`, e.g. the
 /// jaw fully open at half the cycle; collocation needs tau on its grid).
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -261,17 +262,23 @@ struct EndpointBoundsConfig {
 struct AverageRateConfig {
   std::string name;
   std::string variable;
+  std::optional<double> value;
   double lower = -kInf;
   double upper = kInf;
   template <class V>
   void visit(V& v) {
     v("name", name, "-", "label (empty = average_rate:<variable>)");
     v("variable", variable, "-", "state name", {.required = true});
+    v("value", value, "state unit/s",
+      "the mean rate as an equality (lower = upper = value; a single key for a sweep axis); "
+      "null = use lower and upper");
     v("lower", lower, "state unit/s", "lower bound of (x(tf) - x(t0)) / (tf - t0) (-.inf = none)");
     v("upper", upper, "state unit/s",
       "upper bound (.inf = none); lower = upper for an equality (e.g. a prescribed mean speed)");
   }
-  void validate(const ConfigChecker& c) const { validateBounds(c, lower, upper); }
+  void validate(const ConfigChecker& c) const;
+  /// [lower, upper], or [value, value] when value is given.
+  std::pair<double, double> range() const;
   bool operator==(const AverageRateConfig&) const = default;
 };
 

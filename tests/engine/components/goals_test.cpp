@@ -139,6 +139,13 @@ TEST_F(GoalsTest, AverageRateKnownAnswers) {
   EXPECT_NE(err({rate + "lower: 2.0, upper: 1.0}]"}).find("problem.endpoint_constraints[0]"),
             std::string::npos);
   EXPECT_NE(err({rate + "}]"}).find("give a finite lower and/or upper bound"), std::string::npos);
+  // 'value' is the equality in one key (a sweep axis sets it); not with lower/upper
+  const Solution v = solve(kDi, {"problem.final={v: 0.0}", "problem.time.final=2.0",
+                                 rate + "value: 0.5}]"});
+  EXPECT_NEAR(v.objective, 1.5, 1e-7);
+  EXPECT_NE(err({rate + "value: 0.5, lower: 0.1}]"})
+                .find("problem.endpoint_constraints[0].value: give either value or lower/upper"),
+            std::string::npos);
 }
 
 TEST_F(GoalsTest, PathBoundOnAPlantOutput) {
