@@ -2,23 +2,38 @@
 # 2001, J Biomech Eng 123:381, on the 10-dof / 18-muscle planar model).
 #
 # Half a gait cycle (t0 to tf = half a stride) of configs/models/planar_10dof_18mus.yaml with
-# the symmetric map of engine/components/goals.hpp: every right-side state and excitation at tf
+# the symmetric map of engine/components/goals.hpp: every right-side state and control at tf
 # equals its left partner at t0 and vice versa ({from: '*_r', to: '*_l'} and back), the
 # midline states (pelvis tilt and height, forward speed, lumbar) are periodic, the pelvis
 # forward position is free at tf (the step length is predicted). Final time and speed are free:
 #
 #   J = integral of metabolic_rate_with_basal dt / (x_pelvis(tf) - x_pelvis(t0))   (J/m)
-#       + small excitation and reserve regularisation (separate terms of summary.json)
+#       + small regularisation terms, reported separately in summary.json
 #
-# The planar model has no trunk muscles: lumbar extension is driven by one reserve torque,
-# tau/lumbar_extension (100 N m per unit control), penalised; no other reserves, no pelvis
-# residuals.
+# Formulation (each choice measured, configs/walk/README.md):
+#  - implicit multibody (accelerations qdd/* as controls, inverse-dynamics residual as a path
+#    constraint; Falisse et al. 2019) with a small acceleration regularisation;
+#  - contact_smoothing 1 mm: the ground contacts' onset is 1 mm wide instead of the model's
+#    10 um (the feet feel the ground ~2 mm before touching it: 26 N per sphere at 1 mm above);
+#    with the model's onset the optimiser does not return a foot that has left the ground;
+#  - Bhargava switches 0.05 m/s and 1 W/kg wide instead of 1e-3 m/s and 0.01 W/kg: at the
+#    defaults the objective is near-kinked (its central differences at a 1e-6 step are 30 %
+#    off) and L-BFGS stalls with a dual infeasibility of 20-60;
+#  - no flight phase: total vertical ground force >= 300 N (0.41 body weight) at every mesh
+#    point; walking keeps a foot on the ground, and without the bound the first stage hops;
+#  - the planar model has no trunk muscles: lumbar extension is driven by one reserve torque,
+#    tau/lumbar_extension (100 N m per unit control), penalised; no other reserves, no pelvis
+#    residuals.
 #
-# Guess: the kinematic template of tasks/walk/gait_template.hpp (sinusoidal joint patterns at
-# 1.3 m/s and 0.55 s per half cycle; no measured data), regenerated with
-#   dynopt walk template configs/walk/walk_planar.yaml -o configs/walk/walk_planar_guess.sto
-# Run and post-process (walk_metrics.json, gait_curves.csv, walk_*.svg are written after the
-# run; again with dynopt walk metrics DIR):
+# Guess: this task's own solution, with Ipopt's final point (walk_planar_nlp_point.csv), made by
+#   dynopt walk template configs/walk/walk_planar.yaml -o configs/walk/walk_planar_template.sto
+#   dynopt run configs/walk/walk_planar_stage1.yaml -o stage1
+#   dynopt run configs/walk/walk_planar.yaml -o walk \
+#       --set 'problem.guess={file: "", result: stage1, nlp_point: stage1/nlp_point.csv}'
+#   cp walk/solution.sto configs/walk/walk_planar_guess.sto
+#   cp walk/nlp_point.csv configs/walk/walk_planar_nlp_point.csv
+# (stage 1 prescribes a mean speed of 1.3 m/s; the template is sinusoidal joint patterns, no
+# measured data). Run and post-process (walk_metrics.json, gait_curves.csv, walk_*.svg):
 #   dynopt run configs/walk/walk_planar.yaml -o results/walk_planar
 name: walk_planar
 plant:
@@ -28,9 +43,13 @@ plant:
   reserve_optimal_force: 100
   reserve_bound: 1
   min_excitation: 0.01
+  implicit_multibody: true
+  contact_smoothing: 1.0e-3
+  metabolic_velocity_smoothing: 0.05
+  metabolic_power_smoothing: 1.0
 problem:
   # half cycle: 0.3 .. 0.8 s (cadence 75 .. 200 steps/min)
-  time: {initial: 0.0, final: [0.3, 0.8]}
+  time: {initial: 0.0, final: [0.3, 0.8], final_guess: 0.55}
   bounds:
     # inside the path-fitting ranges (configs/models/README.md: hip flexion -30..90 deg)
     "q/pelvis_tilt": [-0.35, 0.35]
@@ -48,13 +67,14 @@ problem:
   initial: {"q/pelvis_tx": 0.0}
   guess:
     file: walk_planar_guess.sto
+    nlp_point: walk_planar_nlp_point.csv
   costs:
     - name: metabolic_energy_per_metre
       type: plant_output
       output: metabolic_rate_with_basal
       normalise: displacement
       displacement: {state: q/pelvis_tx}
-    # excitation regularisation: w * integral of sum e^2 dt / displacement (J/m-like scale)
+    # regularisation, each w * integral of sum u^2 dt / displacement
     - name: excitation_regularisation
       type: control_effort
       controls: "e/*"
@@ -67,6 +87,14 @@ problem:
       weight: 10.0
       normalise: displacement
       displacement: {state: q/pelvis_tx}
+    - name: acceleration_regularisation
+      type: control_effort
+      controls: "qdd/*"
+      weight: 2.0e-5
+      normalise: displacement
+      displacement: {state: q/pelvis_tx}
+  path_constraints:
+    - {name: no_flight, type: bounds, variable: grf/total/y, lower: 300}
   endpoint_constraints:
     - name: symmetric_half_cycle
       type: periodic
@@ -79,6 +107,7 @@ transcription: {type: trapezoidal, intervals: 50}
 solver:
   type: ipopt
   hessian: limited_memory
+  limited_memory_max_history: 3
   max_iterations: 3000
   tolerance: 1.0e-4
   acceptable_tolerance: 1.0e-2

@@ -382,7 +382,8 @@ EndpointConstraint buildEndpointBounds(const EndpointBoundsConfig& c, const Goal
 void AverageRateConfig::validate(const ConfigChecker& c) const {
   if (!value) return validateBounds(c, lower, upper);
   if (!std::isfinite(*value)) c.fail("value", "must be a finite number");
-  if (c.given("lower") || c.given("upper"))
+  // (the defaults are allowed: config.resolved.yaml writes every key and must read back)
+  if ((c.given("lower") && lower != -kInf) || (c.given("upper") && upper != kInf))
     c.fail("value", "give either value or lower/upper, not both");
 }
 

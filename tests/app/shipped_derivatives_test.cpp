@@ -156,3 +156,30 @@ TEST(ShippedTasks, AreFound) {
 
 }  // namespace
 }  // namespace dynopt
+
+namespace dynopt {
+namespace {
+
+// Every shipped task reads back from its config.resolved.yaml (the writer emits every key with
+// its default; the post steps and `dynopt run config.resolved.yaml` read it again).
+TEST(ShippedTaskFiles, ResolvedConfigReadsBackEqual) {
+  RegistrySet reg;
+  app::registerAll(reg);
+  const auto tasks = shippedTasks();
+  ASSERT_GE(tasks.size(), 5u);
+  for (const auto& t : tasks) {
+    const fs::path f = fs::path(DYNOPT_SOURCE_DIR) / "configs" / t;
+    const LoadedTask a = loadTask(f, {}, reg);
+    const std::string ya = resolvedYaml(a.config);
+    try {
+      const LoadedTask b = readTask(parseYaml(ya, (f.parent_path() / "r.yaml").string()), reg,
+                                    (f.parent_path() / "r.yaml").string());
+      EXPECT_EQ(ya, resolvedYaml(b.config)) << t;
+    } catch (const InputError& e) {
+      ADD_FAILURE() << t << ": " << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace dynopt

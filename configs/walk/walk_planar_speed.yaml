@@ -1,0 +1,16 @@
+# The planar walk (walk_planar.yaml) at a prescribed mean speed: average_rate of the pelvis
+# forward position, (x(tf) - x(t0)) / (tf - t0) = value (m/s), the half-cycle time still free.
+# The speed sweep (speed_sweep_planar.yaml) sets problem.endpoint_constraints[1].value; the
+# first stage of the walk (walk_planar_stage1.yaml) is this task from the kinematic template.
+include: walk_planar.yaml
+name: walk_planar_speed
+problem:
+  endpoint_constraints:
+    - name: symmetric_half_cycle
+      type: periodic
+      states: ["?/pelvis_tilt", "?/pelvis_ty", "v/pelvis_tx", "?/lumbar_extension"]
+      controls: ["tau/lumbar_extension"]
+      map:
+        - {from: "*_r", to: "*_l"}
+        - {from: "*_l", to: "*_r"}
+    - {name: mean_speed, type: average_rate, variable: q/pelvis_tx, value: 1.3}
