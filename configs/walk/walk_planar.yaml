@@ -25,15 +25,19 @@
 #    tau/lumbar_extension (100 N m per unit control), penalised; no other reserves, no pelvis
 #    residuals.
 #
-# Guess: this task's own solution, with Ipopt's final point (walk_planar_nlp_point.csv), made by
+# Guess: this task's own converged solution with Ipopt's final point (walk_planar_guess.sto,
+# walk_planar_nlp_point.csv; a warm start: ~30 iterations). It was found by continuation from
+# the kinematic template (no measured data) at 1.3 m/s and 0.55 s, then free speed and time;
+# the runs and their figures are in configs/walk/README.md. The shipped two-stage pipeline
 #   dynopt walk template configs/walk/walk_planar.yaml -o configs/walk/walk_planar_template.sto
 #   dynopt run configs/walk/walk_planar_stage1.yaml -o stage1
 #   dynopt run configs/walk/walk_planar.yaml -o walk \
-#       --set 'problem.guess={file: "", result: stage1, nlp_point: stage1/nlp_point.csv}'
-#   cp walk/solution.sto configs/walk/walk_planar_guess.sto
-#   cp walk/nlp_point.csv configs/walk/walk_planar_nlp_point.csv
-# (stage 1 prescribes a mean speed of 1.3 m/s; the template is sinusoidal joint patterns, no
-# measured data). Run and post-process (walk_metrics.json, gait_curves.csv, walk_*.svg):
+#       --set 'problem.guess={file: "", result: stage1}' \
+#       --set 'solver.ipopt={bound_push: "1e-8", bound_frac: "1e-8", mu_init: "1e-4"}'
+# converges as well, but to a worse, bounding optimum (152 J/m, stance 26 %): see the README.
+# To re-ship a solution: cp walk/solution.sto configs/walk/walk_planar_guess.sto and
+# cp walk/nlp_point.csv configs/walk/walk_planar_nlp_point.csv.
+# Run and post-process (walk_metrics.json, gait_curves.csv, walk_*.svg):
 #   dynopt run configs/walk/walk_planar.yaml -o results/walk_planar
 name: walk_planar
 plant:
