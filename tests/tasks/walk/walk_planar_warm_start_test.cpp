@@ -12,21 +12,16 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/support/cli.hpp"
+#include "tests/support/shipped_runs.hpp"
 #include "tests/support/test_files.hpp"
 
 namespace fs = std::filesystem;
-using dynopt::testing::runDynopt;
 using dynopt::testing::slurp;
 
 TEST(WalkPlanarWarmStart, ShippedGuessConvergesToAWalkAtAChosenSpeed) {
   dynopt::testing::TempDir dir("walk_planar");
-  const fs::path task = fs::path(DYNOPT_SOURCE_DIR) / "configs" / "walk" / "walk_planar.yaml";
-  const auto r = runDynopt(dir.path, "run '" + task.string() + "' -o out "
-                                     "--set output.report=false --set solver.progress=false");
-  ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.err.find("warm start"), std::string::npos) << r.err;
-  EXPECT_EQ(r.err.find("nlp_point not used"), std::string::npos) << r.err;
-  const auto s = nlohmann::json::parse(slurp(dir.path / "out" / "summary.json"));
+  const auto s = dynopt::testing::runShippedWarmStart(dir.path, "walk/walk_planar.yaml");
+  ASSERT_FALSE(s.is_null());
   EXPECT_TRUE(s["converged"].get<bool>());
   EXPECT_LE(s["iterations"].get<int>(), 60);  // measured: 32 (L-BFGS restarts its memory)
   // the regularisation terms (excitations, accelerations) stay small next to the objective
