@@ -1,11 +1,10 @@
 /// \file nlp_point_io.cpp
 #include "engine/io/nlp_point_io.hpp"
 
-#include <unordered_map>
-
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <unordered_map>
 #include <sstream>
 
 #include "engine/core/error.hpp"
