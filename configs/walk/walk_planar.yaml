@@ -26,17 +26,22 @@
 #    residuals.
 #
 # Guess: this task's own converged solution with Ipopt's final point (walk_planar_guess.sto,
-# walk_planar_nlp_point.csv; a warm start: ~30 iterations). It was found by continuation from
-# the kinematic template (no measured data) at 1.3 m/s and 0.55 s, then free speed and time;
-# the runs and their figures are in configs/walk/README.md. The shipped two-stage pipeline
+# walk_planar_nlp_point.csv; a warm start), made from the kinematic template (no measured data)
+# by (each step's figures in configs/walk/README.md):
 #   dynopt walk template configs/walk/walk_planar.yaml -o configs/walk/walk_planar_template.sto
-#   dynopt run configs/walk/walk_planar_stage1.yaml -o stage1
-#   dynopt run configs/walk/walk_planar.yaml -o walk \
-#       --set 'problem.guess={file: "", result: stage1}' \
+#   dynopt run configs/walk/walk_planar_stage1.yaml -o s1 --set solver.max_iterations=2000 \
+#       --set plant.metabolic_velocity_smoothing=0 --set plant.metabolic_power_smoothing=0
+#   dynopt run configs/walk/walk_planar_stage1.yaml -o s2 --set solver.max_iterations=1000 \
+#       --set 'problem.guess={file: "", result: s1, nlp_point: s1/nlp_point.csv}'
+#   dynopt run configs/walk/walk_planar.yaml -o s3 \
+#       --set 'problem.guess={file: "", result: s2}' \
 #       --set 'solver.ipopt={bound_push: "1e-8", bound_frac: "1e-8", mu_init: "1e-4"}'
-# converges as well, but to a worse, bounding optimum (152 J/m, stance 26 %): see the README.
-# To re-ship a solution: cp walk/solution.sto configs/walk/walk_planar_guess.sto and
-# cp walk/nlp_point.csv configs/walk/walk_planar_nlp_point.csv.
+#   dynopt run configs/walk/walk_planar.yaml -o walk \
+#       --set 'problem.guess={file: "", result: s3, nlp_point: s3/nlp_point.csv}'
+#   cp walk/solution.sto configs/walk/walk_planar_guess.sto
+#   cp walk/nlp_point.csv configs/walk/walk_planar_nlp_point.csv
+# (1.3 m/s and 0.55 s with the model's Bhargava switches, then with the wide ones, then speed
+# and time free; 20 min in all on the loaded 2-core machine).
 # Run and post-process (walk_metrics.json, gait_curves.csv, walk_*.svg):
 #   dynopt run configs/walk/walk_planar.yaml -o results/walk_planar
 name: walk_planar

@@ -3,8 +3,9 @@
 # of the pelvis forward position) and a fixed half cycle of 0.55 s (with a free one, this stage
 # finds a bounding gait at the 0.8 s bound: stride 2.08 m, stance 28 %), from the kinematic template
 # walk_planar_template.sto (dynopt walk template configs/walk/walk_planar.yaml
-# -o configs/walk/walk_planar_template.sto). Its solution starts walk_planar.yaml
-# (a cold start from the result: the final time is a variable there).
+# -o configs/walk/walk_planar_template.sto). Its solution starts walk_planar.yaml (a cold
+# start from the result: the final time is a variable there); walk_planar.yaml's header gives
+# the steps that made the shipped solution.
 include: walk_planar_speed.yaml
 name: walk_planar_stage1
 problem:

@@ -6,6 +6,7 @@
 // solves it: then regenerate both with the pipeline in the task file.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -23,7 +24,7 @@ TEST(WalkPlanarWarmStart, ShippedGuessConvergesToAWalkAtAChosenSpeed) {
   const auto s = dynopt::testing::runShippedWarmStart(dir.path, "walk/walk_planar.yaml");
   ASSERT_FALSE(s.is_null());
   EXPECT_TRUE(s["converged"].get<bool>());
-  EXPECT_LE(s["iterations"].get<int>(), 60);  // measured: 32 (L-BFGS restarts its memory)
+  EXPECT_LE(s["iterations"].get<int>(), 10);  // measured: 4
   // the regularisation terms (excitations, accelerations) stay small next to the objective
   // (issue 12: <= 5 %); the lumbar reserve is the planar model's trunk actuator, its effort a
   // cost of its own (reported, below 5 % as well)
