@@ -46,7 +46,8 @@ int cmdTemplate(const Args& args) {
     else if (a == "--set") sets.push_back(value());
     else if (!a.empty() && a[0] == '-')
       throw InputError("walk template: unknown option '" + a + "'" +
-                       didYouMean(a, {"-o", "--speed", "--half-cycle", "--rows", "--support", "--set"}));
+                       didYouMean(a, {"-o", "--speed", "--half-cycle", "--rows", "--support",
+                                      "--set"}));
     else if (task_file.empty()) task_file = a;
     else throw InputError("walk template: give one task file");
   }

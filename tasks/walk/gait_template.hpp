@@ -16,9 +16,9 @@
 /// **Pelvis.** Forward position \f$x = v\,t\f$ (`speed`); height per row such that the
 /// total vertical ground force equals `support_fraction` times the body weight (its mean over
 /// a walking cycle; the body always stands on a foot), or, with `support_fraction` 0, such
-/// that the lowest contact sphere of both feet is `penetration` below the ground. Speeds \f$\dot q\f$: exact derivatives of the patterns; of the pelvis
-/// height, periodic central differences over the half cycle (its height repeats after T by
-/// the symmetry).
+/// that the lowest contact sphere of both feet is `penetration` below the ground. Speeds
+/// \f$\dot q\f$: exact derivatives of the patterns; of the pelvis height, periodic central
+/// differences over the half cycle (its height repeats after T by the symmetry).
 ///
 /// **Muscles.** Activations, excitations and normalised tendon forces constant at
 /// `activation`; reserve and other controls 0.
