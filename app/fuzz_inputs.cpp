@@ -13,6 +13,7 @@
 #include "engine/config/registry.hpp"
 #include "engine/config/task_config.hpp"
 #include "engine/core/error.hpp"
+#include "engine/io/read_root.hpp"
 #include "engine/io/table_io.hpp"
 #include "engine/study/study.hpp"
 #include "engine/sweep/sweep.hpp"
@@ -180,6 +181,8 @@ int fuzzOne(std::string_view target, std::string_view data, const fs::path& dir,
       target != "sweep")
     throw InputError("unknown fuzz target '" + std::string(target) + "'");
   resetDir(dir);
+  // every file the task, sweep and table readers open must lie in `dir` (read_root.hpp)
+  const ScopedReadRoot confine(dir);
   try {
     if (target == "task") feedTask(data, dir);
     if (target == "model") feedModel(data, dir);

@@ -20,9 +20,12 @@
 ///   grid (`dynopt check SWEEP.yaml`, without building the task).
 ///
 /// Files are written only inside the scratch folder `dir` (emptied first), under fixed or
-/// checked names (`%%file` names are relative: letters, digits, `_-./`, no `..`, 3 levels). A
-/// fuzzed include or model path may still name a file elsewhere, which is then only read
-/// (includes refuse anything but regular files, so `include: /dev/zero` cannot block).
+/// checked names (`%%file` names are relative: letters, digits, `_-./`, no `..`, 3 levels). Reads
+/// are confined to `dir` too, for the task, sweep, fragment, guess-table and NLP-point files
+/// (engine/io/read_root.hpp: an `include:`, sweep `task:` or `problem.guess.file` naming a file
+/// elsewhere is refused as bad input, "... lies outside the folder reads are confined to").
+/// Not confined: the model file a task's plant names (`plant.model`, read by bodies/models),
+/// which may still name a file elsewhere and is then only read.
 #include <filesystem>
 #include <string>
 #include <string_view>

@@ -52,17 +52,19 @@ seed() {  # seed FILE...: copies files as seeds under numbered names
 }
 case "$target" in
   task)
-    # every shipped task; those with include fragments also as one input with %%file sections
+    # every shipped task; those with include fragments also as one input with %%file sections,
+    # the fragments placed beside the task (the harness reads no task file outside its folder)
     for f in configs/*/*.yaml; do
       grep -qE '^(bodies|axes|task):' "$f" && continue
       seed "$f"
       if grep -q '^include:' "$f"; then
         n=$((n + 1))
         out="$seeds/shipped-$n-with-fragments-$(basename "$f")"
-        cat "$f" >"$out"
+        sed -E '/^include:/ s#[^][ ,]*/##g' "$f" >"$out"
         dir=$(dirname "$f")
         for inc in $(sed -n 's/^include: *\[\{0,1\}\([^]]*\)\]\{0,1\}/\1/p' "$f" | tr ',' ' '); do
-          [ -f "$dir/$inc" ] && { printf '%%%%file %s\n' "$inc"; cat "$dir/$inc"; } >>"$out"
+          [ -f "$dir/$inc" ] || continue
+          { printf '%%%%file %s\n' "$(basename "$inc")"; cat "$dir/$inc"; } >>"$out"
         done
         printf '%%%%set name=fuzzed\n' >>"$out"
       fi

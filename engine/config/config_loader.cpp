@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "engine/io/read_root.hpp"
+
 namespace dynopt {
 
 namespace fs = std::filesystem;
@@ -48,8 +50,12 @@ struct Loader {
         failAt(where, path, "include cycle: " + chain);
       }
     const std::string label = file.lexically_normal().string();
-    const std::string text =
-        readText(file, where.known() ? where : SourceMark{label, 0, 0}, path, "");
+    const SourceMark at = where.known() ? where : SourceMark{label, 0, 0};
+    if (!readAllowed(file))
+      failAt(at, path,
+             "'" + file.string() + "' lies outside the folder reads are confined to ('" +
+                 readRoot()->string() + "')");
+    const std::string text = readText(file, at, path, "");
     ConfigNode root = parseYaml(text, label);
     if (root.isNull()) root = ConfigNode::makeMap({label, 1, 1});
     stack.push_back(canon);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "engine/core/error.hpp"
+#include "engine/io/read_root.hpp"
 
 namespace dynopt {
 
@@ -39,6 +40,9 @@ std::string nlpPointCsv(const NamedNlpPoint& p, const std::string& task_name) {
 }
 
 NamedNlpPoint readNlpPoint(const std::filesystem::path& file) {
+  if (!readAllowed(file))
+    throw InputError(file.string() + ": outside the folder reads are confined to (" +
+                     readRoot()->string() + ")");
   std::ifstream in(file);
   if (!in) throw InputError(file.string() + ": cannot read the NLP point file");
   NamedNlpPoint p;

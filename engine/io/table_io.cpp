@@ -9,6 +9,7 @@
 
 #include "engine/core/error.hpp"
 #include "engine/core/names.hpp"
+#include "engine/io/read_root.hpp"
 
 namespace dynopt {
 
@@ -90,6 +91,9 @@ void writeSto(std::ostream& os, const Table& t, const std::string& name) {
 }
 
 Table readTable(const fs::path& file) {
+  if (!readAllowed(file))
+    throw InputError(file.string() + ": outside the folder reads are confined to (" +
+                     readRoot()->string() + ")");
   std::ifstream in(file);
   if (!in) throw InputError(file.string() + ": cannot open the file");
   std::vector<std::string> lines;

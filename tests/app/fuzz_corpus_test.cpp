@@ -67,5 +67,27 @@ TEST(FuzzInputs, TaskFragmentsAndOverridesAreApplied) {
             2);
 }
 
+TEST(FuzzInputs, ReadsStayInsideTheScratchFolder) {
+  // a file beside the scratch folder, which a fuzzed include, sweep task or guess file names
+  testing::TempDir tmp("dynopt_fuzz_replay");
+  tmp.write("outside.yaml", "name: outside\n");
+  tmp.write("outside.csv", "time,x,v,u\n0,0,0,0\n1,1,0,0\n");
+  const std::string task = testing::doubleIntegratorTask("");
+  auto expectConfined = [&](const std::string& target, const std::string& input) {
+    std::string why;
+    EXPECT_EQ(fuzzOne(target, input, tmp.path / "in", &why), 2) << input;
+    EXPECT_NE(why.find("outside the folder reads are confined to"), std::string::npos) << why;
+  };
+  expectConfined("task", task + "include: ../outside.yaml\n");
+  expectConfined("task", task + "include: " + (tmp.path / "outside.yaml").string() + "\n");
+  expectConfined("task", "include: /etc/passwd\n" + task);
+  expectConfined("task", task + "  guess: { file: ../outside.csv }\n");
+  expectConfined("sweep", "task: ../outside.yaml\naxes: [{ key: name, values: [a, b] }]\n");
+  // inside the folder, the same include is read
+  EXPECT_EQ(fuzzOne("task", task + "include: f.yaml\n%%file f.yaml\nname: inside\n",
+                    tmp.path / "in"),
+            0);
+}
+
 }  // namespace
 }  // namespace dynopt::app
