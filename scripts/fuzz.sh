@@ -6,7 +6,9 @@
 #
 # Builds build-fuzz/fuzz_TARGET with clang (CXX, default clang++-14; Debian packages clang-14
 # and libclang-rt-14-dev, which holds libFuzzer) and DYNOPT_FUZZ=ON, then runs it for SECONDS on
-# one core (nice 10): inputs slower than 1 s are hangs, more than 2 GB of memory is a failure.
+# one core (nice 15, or NICE): inputs slower than 1 s are hangs, more than 2 GB of memory is a
+# failure. SECONDS 0 means no time limit (then pass e.g. -runs=1000000). Inputs are capped at
+# MAX_LEN bytes (default 4096; osim 65536).
 # The harnesses are app/fuzz_inputs.hpp (what one input of each target is) and
 # tests/fuzz/fuzz_target.cpp. The corpus grows in build-fuzz/corpus/TARGET (kept between runs);
 # it is seeded from the committed regression inputs tests/fuzz/corpus/TARGET/ and the shipped
@@ -35,7 +37,7 @@ command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" -DDYNOPT_FUZZ=ON \
   -DDYNOPT_BUILD_TESTS=OFF -DDYNOPT_BUILD_BENCHMARKS=OFF "${launcher[@]}" >/dev/null
-nice -n 10 cmake --build build-fuzz -j"${JOBS:-1}" --target "fuzz_$target"
+nice -n "${NICE:-15}" cmake --build build-fuzz -j"${JOBS:-1}" --target "fuzz_$target"
 
 seeds=build-fuzz/seeds/$target
 corpus=build-fuzz/corpus/$target
@@ -106,7 +108,11 @@ export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:suppressions=$supp/asan.supp
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1:\
 suppressions=$supp/ubsan.supp}"
 export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$supp/lsan.supp}"
-# the harness writes its inputs only below $TMPDIR/dynopt_fuzz_*/ (one folder per process)
-nice -n 10 "./fuzz_$target" -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 \
-  -max_len="${MAX_LEN:-65536}" -print_final_stats=1 -artifact_prefix="findings/$target/" \
+# the harness writes its inputs only below $TMPDIR/dynopt_fuzz_*/ (one folder per process): on
+# the tmpfs /dev/shm when there is one, as every input is written and removed again (on this
+# machine's ext4 disk that made 15 times fewer executions per second: 266 against 4000 for guess)
+if [ -z "${TMPDIR:-}" ] && [ -d /dev/shm ] && [ -w /dev/shm ]; then export TMPDIR=/dev/shm; fi
+case "$target" in osim) max_len=65536 ;; *) max_len=4096 ;; esac
+nice -n "${NICE:-15}" "./fuzz_$target" -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 \
+  -max_len="${MAX_LEN:-$max_len}" -print_final_stats=1 -artifact_prefix="findings/$target/" \
   "${dict[@]}" "$@" "corpus/$target" "seeds/$target"
