@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "engine/core/error.hpp"
+#include "engine/io/read_root.hpp"
 
 namespace dynopt {
 
@@ -40,6 +41,9 @@ std::string nlpPointCsv(const NamedNlpPoint& p, const std::string& task_name) {
 }
 
 NamedNlpPoint readNlpPoint(const std::filesystem::path& file) {
+  if (!readAllowed(file))
+    throw InputError(file.string() + ": outside the folder reads are confined to (" +
+                     readRoot()->string() + ")");
   std::ifstream in(file);
   if (!in) throw InputError(file.string() + ": cannot read the NLP point file");
   NamedNlpPoint p;
