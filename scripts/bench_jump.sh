@@ -10,6 +10,7 @@
 # Usage: scripts/bench_jump.sh [planar|3d|3d-cold|both] [REPEAT]      (default: planar 1)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+. scripts/lib/median.sh
 which=${1:-planar}
 repeat=${2:-1}
 tasks=()
@@ -50,7 +51,7 @@ for t in "${tasks[@]}"; do
     walls+=("$3")
   done
   if [ ${#walls[@]} -gt 0 ]; then
-    med=$(printf '%s\n' "${walls[@]}" | sort -n | awk '{a[NR]=$1} END {print (NR%2 ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2)}')
+    med=$(median "${walls[@]}")
     echo "$t: median wall time $med s over ${#walls[@]} run(s)"
   fi
 done

@@ -8,6 +8,7 @@
 # Usage: scripts/bench_walk.sh [warm|stage1] [REPEAT]      (default: warm 1)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+. scripts/lib/median.sh
 which=${1:-warm}
 repeat=${2:-1}
 case "$which" in
@@ -37,6 +38,6 @@ for r in $(seq 1 "$repeat"); do
   walls+=("$3")
 done
 if [ ${#walls[@]} -gt 0 ]; then
-  med=$(printf '%s\n' "${walls[@]}" | sort -n | awk '{a[NR]=$1} END {print (NR%2 ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2)}')
+  med=$(median "${walls[@]}")
   echo "$task: median wall time $med s over ${#walls[@]} run(s)"
 fi

@@ -126,8 +126,8 @@ Trajectory gaitTemplate(const MusculoskeletalSetup& setup, const GaitTemplateOpt
         const auto f = evaluateOutputs(plant, tr, {"grf/total/y"});
         for (int k = 0; k < n; ++k) (f[0][k] > weight ? lo[k] : hi[k]) = tr.states(k, ty);
       }
-      for (int k = 0; k < n; ++k)
-        tr.states(k, ty) = pass == 0 ? tr.states(k, ty) : 0.5 * (old[k] + tr.states(k, ty));
+      if (pass > 0)
+        for (int k = 0; k < n; ++k) tr.states(k, ty) = 0.5 * (old[k] + tr.states(k, ty));
       heightSpeed();
       const auto f = evaluateOutputs(plant, tr, {"grf/total/y"});
       double worst = 0.0;
