@@ -21,11 +21,10 @@
 ///
 /// Files are written only inside the scratch folder `dir` (emptied first), under fixed or
 /// checked names (`%%file` names are relative: letters, digits, `_-./`, no `..`, 3 levels). Reads
-/// are confined to `dir` too, for the task, sweep, fragment, guess-table and NLP-point files
-/// (engine/io/read_root.hpp: an `include:`, sweep `task:` or `problem.guess.file` naming a file
-/// elsewhere is refused as bad input, "... lies outside the folder reads are confined to").
-/// Not confined: the model file a task's plant names (`plant.model`, read by bodies/models),
-/// which may still name a file elsewhere and is then only read.
+/// are confined to `dir` too, for the task, sweep, fragment, guess-table, NLP-point and model
+/// files (engine/io/read_root.hpp: an `include:`, sweep `task:`, `problem.guess.file` or
+/// `plant.model` naming a file elsewhere is refused as bad input, "... lies outside the folder
+/// reads are confined to"; the model readers in bodies/models check it too).
 #include <filesystem>
 #include <string>
 #include <string_view>

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "bodies/models/model_file_schema.hpp"
+#include "engine/io/read_root.hpp"
 
 namespace dynopt::bodies {
 
@@ -311,6 +312,9 @@ ModelDescription loadModelFile(const std::string& path) { return loadModelFile(p
 
 ModelDescription loadModelFile(const std::string& path, const ModelLoadOptions& options,
                                PathFitReport* report) {
+  if (!readAllowed(path))
+    throw InputError(path + ": the model file lies outside the folder reads are confined to (" +
+                     readRoot()->string() + ")");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open model file");
   std::stringstream ss;

@@ -17,6 +17,7 @@
 
 #include "bodies/models/fibre_types.hpp"
 #include "engine/core/error.hpp"
+#include "engine/io/read_root.hpp"
 #include "engine/core/names.hpp"
 
 namespace dynopt::bodies {
@@ -404,6 +405,9 @@ bool isMuscleType(const std::string& t) {
 
 
 const XMLElement* modelElement(const Ctx& c, tinyxml2::XMLDocument& doc) {
+  if (!readAllowed(c.file))
+    throw InputError(c.file + ": the OpenSim model lies outside the folder reads are " +
+                     "confined to (" + readRoot()->string() + ")");
   if (doc.LoadFile(c.file.c_str()) != tinyxml2::XML_SUCCESS)
     throw InputError(c.file + ": cannot read OpenSim model: " +
                      std::string(doc.ErrorStr() ? doc.ErrorStr() : "unknown error"));

@@ -6,8 +6,9 @@
 /// sweep `task:` or guess file name (`/proc/kcore`, `../../x`) cannot make them read a file
 /// outside their scratch folder.
 ///
-/// Checked by `loadConfigFile` (every task, sweep or fragment file, includes included) and by
-/// `readTable`. A path is inside the root when its canonical form (symbolic links and `..`
+/// Checked by `loadConfigFile` (every task, sweep or fragment file, includes included), by
+/// `readTable` and the NLP-point reader, and by the model readers of bodies/models (model YAML,
+/// `.osim`). A path is inside the root when its canonical form (symbolic links and `..`
 /// resolved, as far as it exists) starts with the root's canonical form, segment by segment.
 ///
 /// The root is one per process (not per thread): the harnesses read one input at a time.

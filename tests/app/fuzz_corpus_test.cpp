@@ -40,8 +40,9 @@ TEST_P(FuzzCorpus, EveryInputIsAcceptedOrRejectedCleanly) {
     }
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_TRUE(code == 0 || code == 2) << e.path() << ": returned " << code;
-    if (e.path().filename().string().starts_with("seed-"))
+    if (e.path().filename().string().starts_with("seed-")) {
       EXPECT_EQ(code, 0) << e.path() << ": a seed must be a valid input: " << why;
+    }
     EXPECT_LT(s, 1.0) << e.path() << " took " << s << " s";
     ++inputs;
   }
@@ -83,6 +84,12 @@ TEST(FuzzInputs, ReadsStayInsideTheScratchFolder) {
   expectConfined("task", "include: /etc/passwd\n" + task);
   expectConfined("task", task + "  guess: { file: ../outside.csv }\n");
   expectConfined("sweep", "task: ../outside.yaml\naxes: [{ key: name, values: [a, b] }]\n");
+  // a plant's model file, read by bodies/models (the name need not exist to be refused)
+  const std::string body = task.substr(task.find("problem:"));
+  const std::string absolute = (tmp.path / "outside.yaml").string();
+  for (const std::string& model : {std::string("../outside.yaml"), absolute})
+    expectConfined("task", "name: ms\nplant: { type: musculoskeletal, model: " + model + " }\n" +
+                               body);
   // inside the folder, the same include is read
   EXPECT_EQ(fuzzOne("task", task + "include: f.yaml\n%%file f.yaml\nname: inside\n",
                     tmp.path / "in"),

@@ -15,6 +15,7 @@
 #include "bodies/paths/path_fitting.hpp"
 #include "bodies/skeleton/skeleton_algorithms.hpp"
 #include "engine/core/error.hpp"
+#include "engine/io/read_root.hpp"
 #include "tests/support/model_files.hpp"
 
 namespace dynopt::bodies {
@@ -157,6 +158,47 @@ TEST(OsimImport, ErrorsNameTheFile) {
         << e.what();
   }
   EXPECT_THROW(importOsim(path + ".missing"), InputError);
+}
+
+TEST(ModelReaders, RefuseAFileOutsideTheReadRoot) {
+  // while a ScopedReadRoot lives (the fuzz harnesses), both model readers refuse a file outside
+  // it before opening it, as bad input; without one they read it (dynopt itself)
+  const fs::path dir = fs::temp_directory_path() / "dynopt_model_read_root";
+  fs::create_directories(dir / "in");
+  const std::string model = (dir / "model.yaml").string();
+  { std::ofstream(model) << "name: m\n"; }
+  const std::string osim = (dir / "model.osim").string();
+  { std::ofstream(osim) << "<?xml version=\"1.0\"?>\n<OpenSimDocument Version=\"40000\">\n"; }
+  auto expectRefused = [](auto&& read, const std::string& path) {
+    try {
+      read(path);
+      FAIL() << "expected an InputError for " << path;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(path + ": "), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("outside the folder reads are confined to"),
+                std::string::npos)
+          << e.what();
+    }
+  };
+  const auto yaml = [](const std::string& p) { (void)loadModelFile(p); };
+  const auto xml = [](const std::string& p) { (void)importOsim(p); };
+  {
+    const ScopedReadRoot root(dir / "in");
+    expectRefused(yaml, model);
+    expectRefused(yaml, (dir / "in" / ".." / "model.yaml").string());
+    expectRefused(xml, osim);
+  }
+  // no root: the same files are read (and fail for their contents, not for where they lie)
+  auto expectRead = [](auto&& read, const std::string& path) {
+    try {
+      read(path);
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).find("confined"), std::string::npos) << e.what();
+    }
+  };
+  expectRead(yaml, model);
+  expectRead(xml, osim);
+  fs::remove_all(dir);
 }
 
 void checkShipped(const std::string& file, int coords, int muscles, int contacts) {
