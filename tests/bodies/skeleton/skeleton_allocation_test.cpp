@@ -1,6 +1,9 @@
-/// The hot path does not touch the heap once the workspace exists. glibc's malloc family is
-/// interposed for this test executable and counts calls while `g_counting` is set (Eigen and
-/// operator new both end in malloc).
+/// The hot path does not touch the heap once the workspace exists. Allocations (Eigen and
+/// operator new both end in malloc) are counted while `g_counting` is set:
+/// - in a normal build, glibc's malloc family is interposed for this test executable;
+/// - under AddressSanitizer (scripts/test.sh --sanitize), whose allocator replaces glibc's, an
+///   interposed malloc would run before the sanitizer's own start-up and bypass its allocator, so
+///   the count comes from the sanitizer's allocation hook instead.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -9,18 +12,30 @@
 #include "bodies/skeleton/skeleton_derivatives.hpp"
 #include "tests/bodies/skeleton/skeleton_test_utils.hpp"
 
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-}
-
 namespace {
 std::atomic<bool> g_counting{false};
 std::atomic<long> g_allocations{0};
 }  // namespace
 
+#if defined(__SANITIZE_ADDRESS__)
+// libasan's public interface (GCC ships no <sanitizer/allocator_interface.h>)
+extern "C" int __sanitizer_install_malloc_and_free_hooks(
+    void (*malloc_hook)(const volatile void*, std::size_t), void (*free_hook)(const volatile void*));
+
+namespace {
+void countAllocation(const volatile void*, std::size_t) {
+  if (g_counting.load(std::memory_order_relaxed)) ++g_allocations;
+}
+void ignoreFree(const volatile void*) {}
+[[maybe_unused]] const int g_hooks_installed =
+    __sanitizer_install_malloc_and_free_hooks(countAllocation, ignoreFree);
+}  // namespace
+#else
 extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+
 void* malloc(std::size_t n) {
   if (g_counting.load(std::memory_order_relaxed)) ++g_allocations;
   return __libc_malloc(n);
@@ -34,6 +49,7 @@ void* realloc(void* p, std::size_t n) {
   return __libc_realloc(p, n);
 }
 }
+#endif
 
 namespace dynopt::bodies::test {
 namespace {
