@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <system_error>
@@ -71,6 +72,12 @@ const RegistrySet& registries() {
   return *reg;
 }
 
+/// The largest mesh a fuzzed task is built with (5 times the largest shipped task's 100).
+/// Building the transcription and evaluating the guess on it is work in proportion to the mesh
+/// asked for, not a hang: the Goddard rocket at 3 937 Hermite-Simpson intervals (a fuzzed input)
+/// took 2.3 s under the fuzz build's ASan at -O1 and 0.08 s of CPU in the Release `dynopt check`.
+constexpr double kMaxBuiltIntervals = 500;
+
 /// `task`: the task text, `%%file NAME` fragments and `%%set` overrides (fuzz_inputs.hpp).
 void feedTask(std::string_view data, const fs::path& dir) {
   std::string current = "task.yaml";
@@ -105,6 +112,14 @@ void feedTask(std::string_view data, const fs::path& dir) {
   }
   flush();
   const LoadedTask task = loadTask(dir / "task.yaml", sets, registries());
+  // building is linear in the mesh: a task asking for more intervals than kMaxBuiltIntervals is
+  // read and checked, not built (fuzz_inputs.hpp)
+  const ConfigNode transcription = ComponentIo::write(task.config.transcription);
+  if (const ConfigNode* n = transcription.find("intervals"); n && n->isScalar()) {
+    char* end = nullptr;
+    const double intervals = std::strtod(n->scalar().c_str(), &end);
+    if (end != n->scalar().c_str() && intervals > kMaxBuiltIntervals) return;
+  }
   Study study(task, registries());
   (void)study.describe();
   (void)study.guessViolations();

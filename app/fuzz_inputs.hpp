@@ -9,7 +9,9 @@
 ///   `%%file NAME` (the text after it, up to the next such line, is written to NAME beside the
 ///   task, so `include: NAME` finds it) and `%%set KEY.PATH=VALUE` (one `--set`). The task is
 ///   loaded with its includes and overrides, read strictly and, when that succeeds, built
-///   (plant, problem, transcription, initial guess) and described, as `dynopt check` does.
+///   (plant, problem, transcription, initial guess) and described, as `dynopt check` does; a
+///   task with more than 500 mesh intervals (`transcription.intervals`) is read, not built, as
+///   building is work in proportion to the mesh (fuzz_inputs.cpp).
 /// - `model`: a model YAML file, read strictly without path fitting and summarised
 ///   (`dynopt check MODEL.yaml`).
 /// - `osim`: an OpenSim 4 `.osim` XML file, imported (`dynopt import-osim`, without writing).
