@@ -9,7 +9,9 @@
 ///   `%%file NAME` (the text after it, up to the next such line, is written to NAME beside the
 ///   task, so `include: NAME` finds it) and `%%set KEY.PATH=VALUE` (one `--set`). The task is
 ///   loaded with its includes and overrides, read strictly and, when that succeeds, built
-///   (plant, problem, transcription, initial guess) and described, as `dynopt check` does.
+///   (plant, problem, transcription, initial guess) and described, as `dynopt check` does; a
+///   task with more than 500 mesh intervals (`transcription.intervals`) is read, not built, as
+///   building is work in proportion to the mesh (fuzz_inputs.cpp).
 /// - `model`: a model YAML file, read strictly without path fitting and summarised
 ///   (`dynopt check MODEL.yaml`).
 /// - `osim`: an OpenSim 4 `.osim` XML file, imported (`dynopt import-osim`, without writing).
@@ -21,11 +23,10 @@
 ///
 /// Files are written only inside the scratch folder `dir` (emptied first), under fixed or
 /// checked names (`%%file` names are relative: letters, digits, `_-./`, no `..`, 3 levels). Reads
-/// are confined to `dir` too, for the task, sweep, fragment, guess-table and NLP-point files
-/// (engine/io/read_root.hpp: an `include:`, sweep `task:` or `problem.guess.file` naming a file
-/// elsewhere is refused as bad input, "... lies outside the folder reads are confined to").
-/// Not confined: the model file a task's plant names (`plant.model`, read by bodies/models),
-/// which may still name a file elsewhere and is then only read.
+/// are confined to `dir` too, for the task, sweep, fragment, guess-table, NLP-point and model
+/// files (engine/io/read_root.hpp: an `include:`, sweep `task:`, `problem.guess.file` or
+/// `plant.model` naming a file elsewhere is refused as bad input, "... lies outside the folder
+/// reads are confined to"; the model readers in bodies/models check it too).
 #include <filesystem>
 #include <string>
 #include <string_view>
