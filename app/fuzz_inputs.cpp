@@ -196,7 +196,8 @@ int fuzzOne(std::string_view target, std::string_view data, const fs::path& dir,
       target != "sweep")
     throw InputError("unknown fuzz target '" + std::string(target) + "'");
   resetDir(dir);
-  // every file the task, sweep and table readers open must lie in `dir` (read_root.hpp)
+  // every file the task, sweep, table, NLP-point and model readers open must lie in `dir`
+  // (read_root.hpp)
   const ScopedReadRoot confine(dir);
   try {
     if (target == "task") feedTask(data, dir);
