@@ -77,14 +77,16 @@ int cmdTemplate(const Args& args) {
 
 int cmdWalk(const Args& args) {
   static const char* usage =
-      "usage: dynopt walk metrics DIR...\n\n"
+      "usage: dynopt walk metrics [--no-resimulation] DIR...\n\n"
       "Post-processes walk result folders (dynopt run of a symmetric half gait cycle,\n"
       "configs/walk/*.yaml; also done after every walk run): writes DIR/walk_metrics.json\n"
       "(speed, stride length, cadence, stance fraction, metabolic rate with basal, cost of\n"
       "transport, vertical ground-force peaks and valley, knee flexion peaks, pelvis lateral\n"
       "excursion, excitation on/off intervals), DIR/gait_curves.csv (the right leg's stride\n"
       "rebuilt by the symmetry, 0-100 % from heel strike) and DIR/walk_grf.svg,\n"
-      "walk_angles.svg, walk_excitations.svg.\n"
+      "walk_angles.svg, walk_excitations.svg. walk_metrics.json's 'resimulation' block is a\n"
+      "CVODES re-simulation of the solution's excitations from its start state (the pelvis\n"
+      "path's largest difference, m; --no-resimulation leaves it out).\n"
       "\n"
       "       dynopt walk template TASK.yaml -o GUESS.sto [--speed M_PER_S] [--half-cycle S]\n"
       "                            [--rows N] [--support FRACTION] [--set KEY=VALUE]...\n\n"
@@ -100,12 +102,23 @@ int cmdWalk(const Args& args) {
   if (args[0] == "template") return cmdTemplate(args);
   if (args[0] != "metrics")
     throw InputError("walk: unknown subcommand '" + args[0] + "' (dynopt walk --help)");
-  if (args.size() < 2) throw InputError("walk metrics: no result folder given");
+  bool resimulate = true;
+  std::vector<std::string> dirs;
+  for (size_t i = 1; i < args.size(); ++i) {
+    if (args[i] == "--no-resimulation") {
+      resimulate = false;
+    } else if (args[i].rfind("--", 0) == 0) {
+      throw InputError("walk metrics: unknown option '" + args[i] + "' (dynopt walk --help)");
+    } else {
+      dirs.push_back(args[i]);
+    }
+  }
+  if (dirs.empty()) throw InputError("walk metrics: no result folder given");
   RegistrySet reg;
   registerAll(reg);
-  for (size_t i = 1; i < args.size(); ++i) {
-    const nlohmann::ordered_json j = tasks::writeWalkMetrics(args[i], reg);
-    std::printf("%s: %s\n", args[i].c_str(), tasks::walkSummaryLine(j).c_str());
+  for (const auto& dir : dirs) {
+    const nlohmann::ordered_json j = tasks::writeWalkMetrics(dir, reg, resimulate);
+    std::printf("%s: %s\n", dir.c_str(), tasks::walkSummaryLine(j).c_str());
   }
   return kExitOk;
 }

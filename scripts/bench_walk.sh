@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
-# Benchmark of the planar walk (a script, not a timed test): solves configs/walk/walk_planar.yaml
+# Benchmark of the walks (a script, not a timed test): solves the task chosen below
 # REPEAT times and prints, per run, the solver status, iterations, wall time and its split
 # between NLP evaluations and Ipopt (summary.json), the speed and the metabolic cost, then the
 # median wall time.
-#   warm   from the shipped guess and NLP point (the default; the suite's warm-start test)
-#   stage1 the first stage from the kinematic template (walk_planar_stage1.yaml, a cold start)
-# Usage: scripts/bench_walk.sh [warm|stage1] [REPEAT]      (default: warm 1)
+#   warm      from the shipped guess and NLP point (the default; the suite's warm-start test)
+#   stage1    the first stage from the kinematic template (walk_planar_stage1.yaml, a cold start)
+#   3d        the 3-D walk (walk.yaml) from its shipped guess and NLP point
+#   3d-stage1 the 3-D first stage from its kinematic template (walk_stage1.yaml, cold, up to
+#             the task's 3000 iterations: the shipped pipeline stops it at 2000)
+# Usage: scripts/bench_walk.sh [warm|stage1|3d|3d-stage1] [REPEAT]      (default: warm 1)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 . scripts/lib/median.sh
@@ -14,7 +17,9 @@ repeat=${2:-1}
 case "$which" in
   warm) task=configs/walk/walk_planar.yaml ;;
   stage1) task=configs/walk/walk_planar_stage1.yaml ;;
-  *) echo "usage: scripts/bench_walk.sh [warm|stage1] [REPEAT]" >&2; exit 2 ;;
+  3d) task=configs/walk/walk.yaml ;;
+  3d-stage1) task=configs/walk/walk_stage1.yaml ;;
+  *) echo "usage: scripts/bench_walk.sh [warm|stage1|3d|3d-stage1] [REPEAT]" >&2; exit 2 ;;
 esac
 [ -x build/dynopt ] || { echo "bench_walk: build/dynopt missing (scripts/setup.sh)" >&2; exit 2; }
 out=$(mktemp -d)

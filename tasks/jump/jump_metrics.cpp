@@ -22,6 +22,7 @@
 #include "engine/io/svg_plot.hpp"
 #include "engine/io/table_io.hpp"
 #include "tasks/musculoskeletal/register_musculoskeletal.hpp"
+#include "tasks/musculoskeletal/resimulate.hpp"
 #include "tasks/musculoskeletal/simulate.hpp"
 #include "tasks/musculoskeletal/static_equilibrium.hpp"
 #include "tasks/results/run_folder.hpp"
@@ -228,57 +229,18 @@ JumpFolder readJumpFolder(const fs::path& dir, const RegistrySet& reg) {
 /// The re-simulation block (file comment).
 ordered_json resimulation(const JumpFolder& run, const Liftoff& colloc, double g) {
   const Trajectory& tr = run.trajectory;
-  // the explicit forward dynamics of the same model: an implicit-multibody plant's
-  // acceleration controls (qdd/*) are not used, the physics is integrated instead
-  std::optional<MusculoskeletalSetup> explicit_setup;
-  if (run.options.implicit_multibody) {
-    bodies::MusculoskeletalPlantOptions o = run.options;
-    o.implicit_multibody = false;
-    explicit_setup = makeMusculoskeletalSetup(run.setup.model, o);
-  }
-  const MusculoskeletalSetup& setup = explicit_setup ? *explicit_setup : run.setup;
-  const auto& plant = *setup.plant;
-  const int n = tr.size(), nq = plant.numCoordinates();
-  const double t0 = tr.time.front(), T = tr.time.back() - t0;
-  // states and controls by name (the same names as the run's plant, less qdd/*)
-  const auto rsn = run.setup.plant->stateNames(), rcn = run.setup.plant->controlNames();
-  const auto sn = plant.stateNames(), cn = plant.controlNames();
-  Eigen::VectorXd x0(plant.numStates());
-  for (int i = 0; i < plant.numStates(); ++i) {
-    const int r = indexOf(rsn, sn[i]);
-    if (r < 0) throw InternalError("resimulation: no state " + sn[i] + " in the run");
-    x0[i] = tr.states(0, r);
-  }
-  PiecewiseLinearControl u;
-  u.values.resize(n, plant.numControls());
-  for (int c = 0; c < plant.numControls(); ++c) {
-    const int r = indexOf(rcn, cn[c]);
-    if (r < 0) throw InternalError("resimulation: no control " + cn[c] + " in the run");
-    u.values.col(c) = tr.controls.col(r);
-  }
-  for (int k = 0; k < n; ++k) u.tau.push_back((tr.time[k] - t0) / T);
-  u.tau.front() = 0.0;
-  u.tau.back() = 1.0;
-  SimulationSettings ss;
-  ss.duration = T;
-  ss.output_step = T / 400.0;
-  const SimulationResult r = simulate(setup, x0, u, ss);
+  const Resimulation rs = resimulateSolution(run.setup, run.options, tr);
+  const SimulationResult& r = rs.result;
   ordered_json j;
-  j["method"] = "CVODES BDF (tasks::simulate, rtol 1e-6, atol 1e-8) of the solution's controls "
-                "(linear through its rows) from its state at t0 over [t0, tf]";
-  if (explicit_setup)
-    j["method"] = j["method"].get<std::string>() +
-                  "; the explicit forward dynamics of the implicit-multibody plant (its qdd/* "
-                  "controls unused)";
+  j["method"] = rs.method;
   j["completed"] = r.completed;
   if (!r.completed) j["failure"] = r.failure;
   j["seconds"] = r.seconds;
   j["steps"] = r.steps;
   j["rows"] = r.trajectory.size();
   if (r.trajectory.size() < 2) return j;
-  Trajectory st = r.trajectory;
-  for (double& t : st.time) t += t0;
-  const JumpSeries s = evaluateSeries(plant, st);
+  const Trajectory& st = r.trajectory;
+  const JumpSeries s = evaluateSeries(rs.plant(), st);
   const Liftoff lo = findLiftoff(st.time, s.fy, s.y, s.v, g);
   j["lifted_off"] = lo.lifted_off;
   j["liftoff_time_s"] = lo.time;
@@ -288,17 +250,14 @@ ordered_json resimulation(const JumpFolder& run, const Liftoff& colloc, double g
   j["within_1cm"] = r.completed && std::abs(lo.apex - colloc.apex) <= 0.01;
   const double vf = s.v.back();
   j["apex_at_tf_m"] = s.y.back() + std::pow(std::max(vf, 0.0), 2) / (2.0 * g);
-  double dq = 0.0;
-  std::string worst;
-  const double t_end = st.time.back();
-  for (int i = 0; i < nq; ++i)
-    for (int k = 0; k < n && tr.time[k] <= t_end + 1e-12; ++k) {
-      const double d = std::abs(Trajectory::interpolate(st.time, st.states, i, tr.time[k]) -
-                                tr.states(k, i));
-      if (d > dq) dq = d, worst = plant.stateNames()[i];
-    }
-  j["max_coordinate_difference"] = dq;
-  j["max_coordinate_difference_at"] = worst;
+  const auto& plant = rs.plant();
+  const std::vector<std::string> names = plant.stateNames();
+  const std::vector<std::string> coordinates(names.begin(), names.begin() + plant.numCoordinates());
+  Trajectory named = tr;
+  if (named.state_names.empty()) named.state_names = run.setup.plant->stateNames();
+  const StateDifference dq = largestDifference(st, named, coordinates);
+  j["max_coordinate_difference"] = dq.value;
+  j["max_coordinate_difference_at"] = dq.at;
   return j;
 }
 

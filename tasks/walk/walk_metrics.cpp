@@ -9,6 +9,8 @@
 #include "engine/core/names.hpp"
 #include "engine/io/atomic_file.hpp"
 #include "engine/io/svg_plot.hpp"
+#include "tasks/musculoskeletal/register_musculoskeletal.hpp"
+#include "tasks/musculoskeletal/resimulate.hpp"
 #include "tasks/results/run_folder.hpp"
 
 namespace fs = std::filesystem;
@@ -43,6 +45,38 @@ std::string plotOf(const GaitResult& g, const std::string& title, const std::str
   return renderSvgPlot(p);
 }
 
+/// The re-simulation block (walk_metrics.hpp).
+ordered_json resimulation(const MusculoskeletalRun& run) {
+  const Trajectory& tr = run.run.trajectory;
+  const auto options = run.run.task.config.plant.as<MusculoskeletalPlantConfig>().options();
+  const Resimulation rs = resimulateSolution(run.setup, options, tr);
+  const SimulationResult& r = rs.result;
+  ordered_json j;
+  j["method"] = rs.method;
+  j["completed"] = r.completed;
+  if (!r.completed) j["failure"] = r.failure;
+  j["seconds"] = r.seconds;
+  j["steps"] = r.steps;
+  if (r.trajectory.size() < 2) return j;
+  Trajectory named = tr;
+  if (named.state_names.empty()) named.state_names = run.plant().stateNames();
+  std::vector<std::string> pelvis;
+  for (const char* p : {"q/pelvis_tx", "q/pelvis_ty", "q/pelvis_tz"})
+    if (indexOf(named.state_names, p) >= 0) pelvis.push_back(p);
+  const StateDifference dp = largestDifference(r.trajectory, named, pelvis, true);
+  j["simulated_until_s"] = r.trajectory.time.back();
+  j["pelvis_max_difference_m"] = dp.value;
+  j["pelvis_max_difference_time_s"] = dp.time;
+  j["within_2cm"] = r.completed && dp.value <= 0.02;
+  const auto& plant = rs.plant();
+  const std::vector<std::string> names = plant.stateNames();
+  const std::vector<std::string> coordinates(names.begin(), names.begin() + plant.numCoordinates());
+  const StateDifference dq = largestDifference(r.trajectory, named, coordinates);
+  j["max_coordinate_difference"] = dq.value;
+  j["max_coordinate_difference_at"] = dq.at;
+  return j;
+}
+
 }  // namespace
 
 bool isWalkTask(const TaskConfig& task) {
@@ -56,7 +90,7 @@ bool isWalkTask(const TaskConfig& task) {
 }
 
 WalkMetricsFiles computeWalkMetrics(const fs::path& dir, const RegistrySet& reg,
-                                    const GaitOptions& options) {
+                                    const GaitOptions& options, bool resimulate) {
   const MusculoskeletalRun run = readMusculoskeletalRun(dir, reg);
   const auto& plant = run.plant();
   const Trajectory& tr = run.run.trajectory;
@@ -111,6 +145,17 @@ WalkMetricsFiles computeWalkMetrics(const fs::path& dir, const RegistrySet& reg,
   f.metrics["run"] = dir.filename().string();
   f.metrics["half_cycle_s"] = tr.time.back() - tr.time.front();
   for (const auto& [k, v] : g.metrics.items()) f.metrics[k] = v;
+  // feet passing through each other: the smallest mediolateral gap between the contact
+  // spheres of the two calcanei and of the two toes over the rows (contact_gap outputs)
+  ordered_json gaps = ordered_json::object();
+  for (const char* b : {"calcn", "toes"}) {
+    const std::string o = std::string("contact_gap/") + b + "_r/" + b + "_l";
+    if (indexOf(offered, o) < 0) continue;
+    const auto G = evaluateOutputs(plant, tr, {o});
+    gaps[b] = *std::min_element(G[0].begin(), G[0].end());
+  }
+  f.metrics["min_foot_gap_m"] = gaps;
+  if (resimulate) f.metrics["resimulation"] = resimulation(run);
   f.curves_csv = g.curves_csv;
   f.plots.emplace_back("walk_grf.svg",
                        plotOf(g, "Right ground reaction force", "force (body weights)",
@@ -125,8 +170,8 @@ WalkMetricsFiles computeWalkMetrics(const fs::path& dir, const RegistrySet& reg,
   return f;
 }
 
-ordered_json writeWalkMetrics(const fs::path& dir, const RegistrySet& reg) {
-  const WalkMetricsFiles f = computeWalkMetrics(dir, reg);
+ordered_json writeWalkMetrics(const fs::path& dir, const RegistrySet& reg, bool resimulate) {
+  const WalkMetricsFiles f = computeWalkMetrics(dir, reg, {}, resimulate);
   writeFileAtomically(dir / "gait_curves.csv", f.curves_csv);
   for (const auto& [name, svg] : f.plots) writeFileAtomically(dir / name, svg);
   writeFileAtomically(dir / "walk_metrics.json", f.metrics.dump(2) + "\n");
@@ -144,7 +189,15 @@ std::string walkSummaryLine(const ordered_json& j) {
                 num("speed_m_per_min"), num("stride_length_m"), num("cadence_steps_per_min"),
                 100.0 * num("stance_fraction"), num("metabolic_rate_W_per_kg"),
                 num("cost_of_transport_J_per_kg_m"));
-  return line;
+  std::string out = line;
+  if (j.contains("resimulation") && j["resimulation"].contains("pelvis_max_difference_m")) {
+    const auto& r = j["resimulation"];
+    std::snprintf(line, sizeof line, "; re-simulated pelvis within %.4f m%s",
+                  r["pelvis_max_difference_m"].get<double>(),
+                  r["completed"].get<bool>() ? "" : " (integration stopped early)");
+    out += line;
+  }
+  return out;
 }
 
 }  // namespace dynopt::tasks

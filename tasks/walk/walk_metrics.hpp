@@ -17,6 +17,19 @@
 /// q/hip_flexion_r|l, q/knee_angle_r|l, q/ankle_angle_r|l; the excitations e/<muscle>, paired
 /// right/left by their `_r` / `_l` suffix (others are midline muscles). The body mass is the
 /// model's total mass, |g| its gravity.
+///
+/// `min_foot_gap_m`: {calcn, toes}, the smallest over the rows of the plant outputs
+/// contact_gap/calcn_r/calcn_l and contact_gap/toes_r/toes_l (m; negative: the feet's contact
+/// spheres overlap mediolaterally, the feet cross), for the bodies the model has.
+///
+/// **Re-simulation** (`resimulate`, tasks/musculoskeletal/resimulate.hpp): the solution's
+/// controls integrated by CVODES from its state at t0 over the half cycle, through the explicit
+/// forward dynamics of the same model and plant options for an implicit-multibody plant.
+/// `resimulation` reports `pelvis_max_difference_m`, the largest distance between the simulated
+/// and the solved pelvis origin (q/pelvis_tx, q/pelvis_ty, q/pelvis_tz where present) at the
+/// solution's rows, and when it occurred; `within_2cm` (issue 12 asks for at most 2 cm);
+/// `max_coordinate_difference` (rad or m) and the coordinate where it occurred; `completed`
+/// (false: CVODES stopped early, the differences are over the simulated part).
 #include <filesystem>
 #include <string>
 #include <utility>
@@ -42,12 +55,14 @@ struct WalkMetricsFiles {
 /// The metrics of a result folder. \throws InputError when files are missing, the plant is not
 /// musculoskeletal or lacks a coordinate or output named above, or no stance is found
 WalkMetricsFiles computeWalkMetrics(const std::filesystem::path& dir, const RegistrySet& reg,
-                                    const GaitOptions& options = {});
+                                    const GaitOptions& options = {}, bool resimulate = true);
 
 /// computeWalkMetrics + atomic writes of its files into `dir`; returns the metrics.
-nlohmann::ordered_json writeWalkMetrics(const std::filesystem::path& dir, const RegistrySet& reg);
+nlohmann::ordered_json writeWalkMetrics(const std::filesystem::path& dir, const RegistrySet& reg,
+                                        bool resimulate = true);
 
-/// One line for the log: speed, stride, cadence, stance, metabolic rate, cost of transport.
+/// One line for the log: speed, stride, cadence, stance, metabolic rate, cost of transport and
+/// the re-simulated pelvis difference.
 std::string walkSummaryLine(const nlohmann::ordered_json& metrics);
 
 }  // namespace dynopt::tasks

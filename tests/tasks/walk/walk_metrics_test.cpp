@@ -187,6 +187,24 @@ TEST_F(WalkMetricsTest, KnownValuesOfASyntheticHalfCycle) {
   ASSERT_EQ(f.plots.size(), 3u);
   EXPECT_EQ(f.plots[0].first, "walk_grf.svg");
   EXPECT_NE(f.plots[0].second.find("<svg"), std::string::npos);
+  // the feet's smallest mediolateral gap is the contact_gap output's smallest row
+  for (const char* b : {"calcn", "toes"}) {
+    const std::string o = std::string("contact_gap/") + b + "_r/" + b + "_l";
+    const auto G = evaluateOutputs(run.plant(), run.run.trajectory, {o});
+    ASSERT_TRUE(j["min_foot_gap_m"].contains(b)) << j["min_foot_gap_m"].dump();
+    EXPECT_DOUBLE_EQ(j["min_foot_gap_m"][b].get<double>(), *std::min_element(G[0].begin(), G[0].end()));
+  }
+  // the re-simulation (tasks/musculoskeletal/resimulate_test.cpp checks its values): this
+  // kinematic half cycle is not a motion the excitations make, so its pelvis is far from the
+  // simulated one; the difference is the Euclidean one over the pelvis translations
+  const auto& rs = j["resimulation"];
+  ASSERT_TRUE(rs.is_object()) << j.dump();
+  EXPECT_GT(rs["pelvis_max_difference_m"].get<double>(), 0.02);
+  EXPECT_FALSE(rs["within_2cm"].get<bool>());
+  EXPECT_GE(rs["pelvis_max_difference_time_s"].get<double>(), 0.0);
+  EXPECT_LE(rs["pelvis_max_difference_time_s"].get<double>(), kT + 1e-12);
+  EXPECT_TRUE(rs["max_coordinate_difference_at"].is_string());
+  EXPECT_FALSE(computeWalkMetrics(d, reg, {}, false).metrics.contains("resimulation"));
 }
 
 TEST_F(WalkMetricsTest, WalksAreTasksWithASymmetricMap) {
@@ -216,6 +234,11 @@ TEST_F(WalkMetricsTest, ThePostStepAndTheCommandWriteTheFiles) {
             std::string::npos)
       << r.out;
   EXPECT_TRUE(fs::exists(d / "walk_metrics.json"));
+  EXPECT_NE(r.out.find("re-simulated pelvis within"), std::string::npos) << r.out;
+  const auto nr = dynopt::testing::runDynopt(dir.path, "walk metrics --no-resimulation r");
+  EXPECT_EQ(nr.code, 0) << nr.err;
+  EXPECT_EQ(nr.out.find("re-simulated"), std::string::npos) << nr.out;
+  EXPECT_EQ(dynopt::testing::runDynopt(dir.path, "walk metrics --no-resim r").code, 2);
 }
 
 TEST_F(WalkMetricsTest, BadFoldersAreErrorsThatWriteNothing) {
