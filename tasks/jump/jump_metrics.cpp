@@ -231,13 +231,7 @@ ordered_json resimulation(const JumpFolder& run, const Liftoff& colloc, double g
   const Trajectory& tr = run.trajectory;
   const Resimulation rs = resimulateSolution(run.setup, run.options, tr);
   const SimulationResult& r = rs.result;
-  ordered_json j;
-  j["method"] = rs.method;
-  j["completed"] = r.completed;
-  if (!r.completed) j["failure"] = r.failure;
-  j["seconds"] = r.seconds;
-  j["steps"] = r.steps;
-  j["rows"] = r.trajectory.size();
+  ordered_json j = resimulationHeader(rs);
   if (r.trajectory.size() < 2) return j;
   const Trajectory& st = r.trajectory;
   const JumpSeries s = evaluateSeries(rs.plant(), st);

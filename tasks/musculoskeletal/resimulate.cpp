@@ -54,6 +54,18 @@ Resimulation resimulateSolution(const MusculoskeletalSetup& run,
   return out;
 }
 
+nlohmann::ordered_json resimulationHeader(const Resimulation& rs) {
+  const SimulationResult& r = rs.result;
+  nlohmann::ordered_json j;
+  j["method"] = rs.method;
+  j["completed"] = r.completed;
+  if (!r.completed) j["failure"] = r.failure;
+  j["seconds"] = r.seconds;
+  j["steps"] = r.steps;
+  j["rows"] = r.trajectory.size();
+  return j;
+}
+
 StateDifference largestDifference(const Trajectory& simulated, const Trajectory& solution,
                                   const std::vector<std::string>& names, bool euclidean) {
   StateDifference d;

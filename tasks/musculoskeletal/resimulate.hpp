@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "bodies/models/musculoskeletal_plant.hpp"
 #include "engine/io/trajectory.hpp"
 #include "tasks/musculoskeletal/musculoskeletal_setup.hpp"
@@ -35,6 +37,10 @@ struct Resimulation {
 Resimulation resimulateSolution(const MusculoskeletalSetup& run,
                                 const bodies::MusculoskeletalPlantOptions& options,
                                 const Trajectory& tr, int rows = 400);
+
+/// The block the metrics files open with: method, completed, failure (when not completed),
+/// seconds (wall time of the integration), steps (CVODES's), rows (of the simulated trajectory).
+nlohmann::ordered_json resimulationHeader(const Resimulation& r);
 
 /// The largest |simulated - solution| over the states `names` at the solution's rows up to
 /// the simulation's last time (the simulation interpolated linearly), and the state where it

@@ -51,12 +51,7 @@ ordered_json resimulation(const MusculoskeletalRun& run) {
   const auto options = run.run.task.config.plant.as<MusculoskeletalPlantConfig>().options();
   const Resimulation rs = resimulateSolution(run.setup, options, tr);
   const SimulationResult& r = rs.result;
-  ordered_json j;
-  j["method"] = rs.method;
-  j["completed"] = r.completed;
-  if (!r.completed) j["failure"] = r.failure;
-  j["seconds"] = r.seconds;
-  j["steps"] = r.steps;
+  ordered_json j = resimulationHeader(rs);
   if (r.trajectory.size() < 2) return j;
   Trajectory named = tr;
   if (named.state_names.empty()) named.state_names = run.plant().stateNames();

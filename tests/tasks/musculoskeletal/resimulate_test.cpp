@@ -59,6 +59,12 @@ TEST_F(ResimulateTest, ReproducesASimulatedMotion) {
   EXPECT_FALSE(r.explicit_setup);
   EXPECT_DOUBLE_EQ(r.result.trajectory.time.front(), 0.3);
   EXPECT_NEAR(r.result.trajectory.time.back(), 0.4, 1e-12);
+  const auto h = resimulationHeader(r);
+  EXPECT_TRUE(h["completed"].get<bool>());
+  EXPECT_FALSE(h.contains("failure"));
+  EXPECT_EQ(h["rows"].get<int>(), r.result.trajectory.size());
+  EXPECT_EQ(h["method"].get<std::string>(), r.method);
+  EXPECT_GT(h["steps"].get<long>(), 0);
   const StateDifference d =
       largestDifference(r.result.trajectory, solution, {"q/pelvis_tx", "q/pelvis_ty"}, true);
   // the same integrator and tolerances from the same start; the controls are constant
