@@ -7,7 +7,12 @@
 # at t0 and vice versa; pelvis tilt and height, forward speed and lumbar extension are periodic;
 # pelvis list, rotation, lateral position and speed, lumbar bending and rotation change sign
 # (the mirror image about the sagittal plane); pelvis forward position is free at tf (the step
-# length is predicted). Final time and speed are free:
+# length is predicted). The map covers the states and the excitations but not the accelerations
+# qdd/*: with the inverse-dynamics residual imposed at tf, mirrored states, excitations and
+# accelerations would make 19 of its 23 rows at tf repeat the rows at t0 (the model is
+# left-right symmetric), linearly dependent equality constraints; with them mapped Ipopt's dual
+# infeasibility stalled at 1e3, without them it fell to 1e0 (configs/walk/README.md).
+# Final time and speed are free:
 #
 #   J = integral of metabolic_rate_with_basal dt / (x_pelvis(tf) - x_pelvis(t0))   (J/m)
 #       + small regularisation terms, reported separately in summary.json
@@ -20,20 +25,28 @@
 # 3 cm; the spheres are 2 cm across), and the back has its own muscles (erector spinae,
 # obliques): no reserve actuators, no pelvis residuals.
 #
-# NOT YET SOLVED: no run of this task has converged (configs/walk/README.md, "The 3-D walk":
-# 3000 + 2000 iterations ended at max violations of 4e2 and 0.6). The shipped guess is the
-# generated pipeline's stage-2 result (a fixed 1.3 m/s and 0.55 s, max violation 1.1e-2), not a
-# solution of this task, and there is no NLP point: a run is a cold start.
-# Guess (walk_guess.sto, dynopt's own output from the kinematic template, no measured data):
+# NOT YET CONVERGED: no run of this task has met Ipopt's tolerances (configs/walk/README.md,
+# "The 3-D walk"). The shipped guess and NLP point are its best iterate so far (203.25 J/m,
+# max violation 4.6e-4, dual infeasibility 0.27 against the acceptable 1e-2): a run is a warm
+# start from there that continues the search. Made from the kinematic template (no measured
+# data) by:
 #   dynopt walk template configs/walk/walk.yaml -o configs/walk/walk_template.sto
 #   dynopt run configs/walk/walk_stage1.yaml -o s1 --set solver.max_iterations=2000 \
 #       --set plant.metabolic_velocity_smoothing=0 --set plant.metabolic_power_smoothing=0
 #   dynopt run configs/walk/walk_stage1.yaml -o s2 --set solver.max_iterations=1000 \
 #       --set 'problem.guess={file: "", result: s1, nlp_point: s1/nlp_point.csv}'
-#   cp s2/solution.sto configs/walk/walk_guess.sto
-# (8.7 min and 4.7 min on the 2-core machine.) The next step, tried:
-#   dynopt run configs/walk/walk.yaml -o s3 --set 'problem.guess={file: "", result: s2}' \
+#   dynopt run configs/walk/walk_stage1.yaml -o b2 --set solver.max_iterations=517 \
+#       --set 'problem.time={initial: 0.0, final: [0.5499, 0.5501], final_guess: 0.55}' \
+#       --set 'problem.guess={file: "", result: s2}' \
 #       --set 'solver.ipopt={bound_push: "1e-8", bound_frac: "1e-8", mu_init: "1e-4"}'
+#   dynopt run configs/walk/walk.yaml -o c3 --set solver.max_iterations=1131 \
+#       --set 'problem.guess={file: "", result: b2, nlp_point: b2/nlp_point.csv}'
+#   dynopt run configs/walk/walk.yaml -o c4 --set solver.max_iterations=947 \
+#       --set solver.limited_memory_max_history=30 \
+#       --set 'problem.guess={file: "", result: c3, nlp_point: c3/nlp_point.csv}'
+#   cp c4/solution.sto configs/walk/walk_guess.sto; cp c4/nlp_point.csv configs/walk/walk_nlp_point.csv
+# (s1 and s2 ran with an earlier map that also mirrored the accelerations, see above; b2, c3
+# and c4 were stopped by hand after the iterations given, 35 min in all on the 2-core machine.)
 # Run and post-process (walk_metrics.json with the CVODES re-simulation, gait_curves.csv):
 #   dynopt run configs/walk/walk.yaml -o results/walk
 name: walk
@@ -78,6 +91,7 @@ problem:
   initial: {"q/pelvis_tx": 0.0}
   guess:
     file: walk_guess.sto
+    nlp_point: walk_nlp_point.csv
   costs:
     - name: metabolic_energy_per_metre
       type: plant_output
@@ -105,14 +119,27 @@ problem:
     - name: symmetric_half_cycle
       type: periodic
       states: ["?/pelvis_tilt", "?/pelvis_ty", "v/pelvis_tx", "?/lumbar_extension"]
-      map:
-        - {from: "*_r", to: "*_l"}
-        - {from: "*_l", to: "*_r"}
-        - {from: "*/pelvis_list", to: "*/pelvis_list", sign: -1}
-        - {from: "*/pelvis_rotation", to: "*/pelvis_rotation", sign: -1}
-        - {from: "*/pelvis_tz", to: "*/pelvis_tz", sign: -1}
-        - {from: "*/lumbar_bending", to: "*/lumbar_bending", sign: -1}
-        - {from: "*/lumbar_rotation", to: "*/lumbar_rotation", sign: -1}
+      map:  # states and excitations; not the accelerations qdd/* (see walk.yaml's header)
+        - {from: "q/*_r", to: "q/*_l"}
+        - {from: "q/*_l", to: "q/*_r"}
+        - {from: "v/*_r", to: "v/*_l"}
+        - {from: "v/*_l", to: "v/*_r"}
+        - {from: "a/*_r", to: "a/*_l"}
+        - {from: "a/*_l", to: "a/*_r"}
+        - {from: "ft/*_r", to: "ft/*_l"}
+        - {from: "ft/*_l", to: "ft/*_r"}
+        - {from: "e/*_r", to: "e/*_l"}
+        - {from: "e/*_l", to: "e/*_r"}
+        - {from: "q/pelvis_list", to: "q/pelvis_list", sign: -1}
+        - {from: "v/pelvis_list", to: "v/pelvis_list", sign: -1}
+        - {from: "q/pelvis_rotation", to: "q/pelvis_rotation", sign: -1}
+        - {from: "v/pelvis_rotation", to: "v/pelvis_rotation", sign: -1}
+        - {from: "q/pelvis_tz", to: "q/pelvis_tz", sign: -1}
+        - {from: "v/pelvis_tz", to: "v/pelvis_tz", sign: -1}
+        - {from: "q/lumbar_bending", to: "q/lumbar_bending", sign: -1}
+        - {from: "v/lumbar_bending", to: "v/lumbar_bending", sign: -1}
+        - {from: "q/lumbar_rotation", to: "q/lumbar_rotation", sign: -1}
+        - {from: "v/lumbar_rotation", to: "v/lumbar_rotation", sign: -1}
 transcription: {type: trapezoidal, intervals: 50}
 solver:
   type: ipopt

@@ -40,6 +40,8 @@
 #       --set 'problem.guess={file: "", result: s3, nlp_point: s3/nlp_point.csv}'
 #   cp walk/solution.sto configs/walk/walk_planar_guess.sto
 #   cp walk/nlp_point.csv configs/walk/walk_planar_nlp_point.csv
+# (These steps mapped the accelerations qdd/* too, 6 linearly dependent rows; the task without
+# them, from the point so made: the same objective in 3 iterations, whose files are shipped.)
 # (1.3 m/s and 0.55 s with the model's Bhargava switches, then with the wide ones, then speed
 # and time free; 20 min in all on the loaded 2-core machine).
 # Run and post-process (walk_metrics.json, gait_curves.csv, walk_*.svg):
@@ -109,9 +111,17 @@ problem:
       type: periodic
       states: ["?/pelvis_tilt", "?/pelvis_ty", "v/pelvis_tx", "?/lumbar_extension"]
       controls: ["tau/lumbar_extension"]
-      map:
-        - {from: "*_r", to: "*_l"}
-        - {from: "*_l", to: "*_r"}
+      map:  # states and excitations, not the accelerations qdd/* (walk.yaml's header says why)
+        - {from: "q/*_r", to: "q/*_l"}
+        - {from: "q/*_l", to: "q/*_r"}
+        - {from: "v/*_r", to: "v/*_l"}
+        - {from: "v/*_l", to: "v/*_r"}
+        - {from: "a/*_r", to: "a/*_l"}
+        - {from: "a/*_l", to: "a/*_r"}
+        - {from: "ft/*_r", to: "ft/*_l"}
+        - {from: "ft/*_l", to: "ft/*_r"}
+        - {from: "e/*_r", to: "e/*_l"}
+        - {from: "e/*_l", to: "e/*_r"}
 transcription: {type: trapezoidal, intervals: 50}
 solver:
   type: ipopt

@@ -10,7 +10,15 @@ problem:
       type: periodic
       states: ["?/pelvis_tilt", "?/pelvis_ty", "v/pelvis_tx", "?/lumbar_extension"]
       controls: ["tau/lumbar_extension"]
-      map:
-        - {from: "*_r", to: "*_l"}
-        - {from: "*_l", to: "*_r"}
+      map:  # states and excitations, not the accelerations qdd/* (walk.yaml's header says why)
+        - {from: "q/*_r", to: "q/*_l"}
+        - {from: "q/*_l", to: "q/*_r"}
+        - {from: "v/*_r", to: "v/*_l"}
+        - {from: "v/*_l", to: "v/*_r"}
+        - {from: "a/*_r", to: "a/*_l"}
+        - {from: "a/*_l", to: "a/*_r"}
+        - {from: "ft/*_r", to: "ft/*_l"}
+        - {from: "ft/*_l", to: "ft/*_r"}
+        - {from: "e/*_r", to: "e/*_l"}
+        - {from: "e/*_l", to: "e/*_r"}
     - {name: mean_speed, type: average_rate, variable: q/pelvis_tx, value: 1.3}

@@ -187,9 +187,15 @@ std::string walkSummaryLine(const ordered_json& j) {
   std::string out = line;
   if (j.contains("resimulation") && j["resimulation"].contains("pelvis_max_difference_m")) {
     const auto& r = j["resimulation"];
-    std::snprintf(line, sizeof line, "; re-simulated pelvis within %.4f m%s",
-                  r["pelvis_max_difference_m"].get<double>(),
-                  r["completed"].get<bool>() ? "" : " (integration stopped early)");
+    if (r["completed"].get<bool>())
+      std::snprintf(line, sizeof line, "; re-simulated pelvis within %.4f m",
+                    r["pelvis_max_difference_m"].get<double>());
+    else
+      std::snprintf(line, sizeof line,
+                    "; re-simulation stopped at %.4f s (%s), pelvis within %.4f m until then",
+                    r["simulated_until_s"].get<double>(),
+                    r.value("failure", std::string("stopped")).c_str(),
+                    r["pelvis_max_difference_m"].get<double>());
     out += line;
   }
   return out;
