@@ -3,7 +3,7 @@
 # 23 dof, 54 muscles with elastic tendons, 5 contact spheres under each foot).
 #
 # Half a gait cycle (right heel strike to left heel strike) with the symmetric map of
-# engine/components/goals.hpp: every right-side state and control at tf equals its left partner
+# engine/components/goals.hpp: every right-side state and excitation at tf equals its left partner
 # at t0 and vice versa; pelvis tilt and height, forward speed and lumbar extension are periodic;
 # pelvis list, rotation, lateral position and speed, lumbar bending and rotation change sign
 # (the mirror image about the sagittal plane); pelvis forward position is free at tf (the step
