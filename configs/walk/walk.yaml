@@ -26,8 +26,8 @@
 # obliques): no reserve actuators, no pelvis residuals.
 #
 # NOT YET CONVERGED: no run of this task has met Ipopt's tolerances (configs/walk/README.md,
-# "The 3-D walk"). The shipped guess and NLP point are its best iterate so far (203.25 J/m,
-# max violation 4.6e-4, dual infeasibility 0.27 against the acceptable 1e-2): a run is a warm
+# "The 3-D walk"). The shipped guess and NLP point are its best iterate so far (203.17 J/m,
+# max violation 1.1e-5, dual infeasibility 0.17 against the acceptable 1e-2): a run is a warm
 # start from there that continues the search. Made from the kinematic template (no measured
 # data) by:
 #   dynopt walk template configs/walk/walk.yaml -o configs/walk/walk_template.sto
@@ -44,9 +44,13 @@
 #   dynopt run configs/walk/walk.yaml -o c4 --set solver.max_iterations=947 \
 #       --set solver.limited_memory_max_history=30 \
 #       --set 'problem.guess={file: "", result: c3, nlp_point: c3/nlp_point.csv}'
-#   cp c4/solution.sto configs/walk/walk_guess.sto; cp c4/nlp_point.csv configs/walk/walk_nlp_point.csv
+#   dynopt run configs/walk/walk.yaml -o e2 --set solver.max_iterations=1500 \
+#       --set solver.limited_memory_max_history=30 \
+#       --set 'problem.guess={file: c4/solution.sto, nlp_point: ""}' \
+#       --set 'solver.ipopt={bound_push: "1e-8", bound_frac: "1e-8", mu_init: "1e-6"}'
+#   cp e2/solution.sto configs/walk/walk_guess.sto; cp e2/nlp_point.csv configs/walk/walk_nlp_point.csv
 # (s1 and s2 ran with an earlier map that also mirrored the accelerations, see above; b2, c3
-# and c4 were stopped by hand after the iterations given, 35 min in all on the 2-core machine.)
+# and c4 were stopped by hand after the iterations given; 51 min in all on the 2-core machine.)
 # Run and post-process (walk_metrics.json with the CVODES re-simulation, gait_curves.csv):
 #   dynopt run configs/walk/walk.yaml -o results/walk
 name: walk
