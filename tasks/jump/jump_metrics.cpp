@@ -247,9 +247,7 @@ ordered_json resimulation(const JumpFolder& run, const Liftoff& colloc, double g
   const auto& plant = rs.plant();
   const std::vector<std::string> names = plant.stateNames();
   const std::vector<std::string> coordinates(names.begin(), names.begin() + plant.numCoordinates());
-  Trajectory named = tr;
-  if (named.state_names.empty()) named.state_names = run.setup.plant->stateNames();
-  const StateDifference dq = largestDifference(st, named, coordinates);
+  const StateDifference dq = largestDifference(st, tr, coordinates);
   j["max_coordinate_difference"] = dq.value;
   j["max_coordinate_difference_at"] = dq.at;
   return j;

@@ -23,18 +23,17 @@ Resimulation resimulateSolution(const MusculoskeletalSetup& run,
   const auto& plant = out.plant();
   const int n = tr.size();
   const double t0 = tr.time.front(), T = tr.time.back() - t0;
-  const auto rsn = run.plant->stateNames(), rcn = run.plant->controlNames();
   const auto sn = plant.stateNames(), cn = plant.controlNames();
   Eigen::VectorXd x0(plant.numStates());
   for (int i = 0; i < plant.numStates(); ++i) {
-    const int r = indexOf(tr.state_names.empty() ? rsn : tr.state_names, sn[i]);
+    const int r = indexOf(tr.state_names, sn[i]);
     if (r < 0) throw InternalError("resimulation: no state " + sn[i] + " in the solution");
     x0[i] = tr.states(0, r);
   }
   PiecewiseLinearControl u;
   u.values.resize(n, plant.numControls());
   for (int c = 0; c < plant.numControls(); ++c) {
-    const int r = indexOf(tr.control_names.empty() ? rcn : tr.control_names, cn[c]);
+    const int r = indexOf(tr.control_names, cn[c]);
     if (r < 0) throw InternalError("resimulation: no control " + cn[c] + " in the solution");
     u.values.col(c) = tr.controls.col(r);
   }

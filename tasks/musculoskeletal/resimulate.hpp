@@ -31,8 +31,9 @@ struct Resimulation {
   const bodies::MusculoskeletalPlant& plant() const { return *setup->plant; }
 };
 
-/// Integrates the solution `tr` (states and controls named as `run`'s plant) of a run whose
-/// plant was made with `options`; `rows` output intervals over [t0, tf].
+/// Integrates the solution `tr` (its columns named by state_names and control_names, as a run
+/// folder's trajectory is) of a run whose plant was made with `options`; `rows` output
+/// intervals over [t0, tf].
 /// \throws InternalError when `tr` lacks a state or control of the integrated plant
 Resimulation resimulateSolution(const MusculoskeletalSetup& run,
                                 const bodies::MusculoskeletalPlantOptions& options,

@@ -53,12 +53,10 @@ ordered_json resimulation(const MusculoskeletalRun& run) {
   const SimulationResult& r = rs.result;
   ordered_json j = resimulationHeader(rs);
   if (r.trajectory.size() < 2) return j;
-  Trajectory named = tr;
-  if (named.state_names.empty()) named.state_names = run.plant().stateNames();
   std::vector<std::string> pelvis;
   for (const char* p : {"q/pelvis_tx", "q/pelvis_ty", "q/pelvis_tz"})
-    if (indexOf(named.state_names, p) >= 0) pelvis.push_back(p);
-  const StateDifference dp = largestDifference(r.trajectory, named, pelvis, true);
+    if (indexOf(tr.state_names, p) >= 0) pelvis.push_back(p);
+  const StateDifference dp = largestDifference(r.trajectory, tr, pelvis, true);
   j["simulated_until_s"] = r.trajectory.time.back();
   j["pelvis_max_difference_m"] = dp.value;
   j["pelvis_max_difference_time_s"] = dp.time;
@@ -66,7 +64,7 @@ ordered_json resimulation(const MusculoskeletalRun& run) {
   const auto& plant = rs.plant();
   const std::vector<std::string> names = plant.stateNames();
   const std::vector<std::string> coordinates(names.begin(), names.begin() + plant.numCoordinates());
-  const StateDifference dq = largestDifference(r.trajectory, named, coordinates);
+  const StateDifference dq = largestDifference(r.trajectory, tr, coordinates);
   j["max_coordinate_difference"] = dq.value;
   j["max_coordinate_difference_at"] = dq.at;
   return j;
@@ -142,13 +140,15 @@ WalkMetricsFiles computeWalkMetrics(const fs::path& dir, const RegistrySet& reg,
   for (const auto& [k, v] : g.metrics.items()) f.metrics[k] = v;
   // feet passing through each other: the smallest mediolateral gap between the contact
   // spheres of the two calcanei and of the two toes over the rows (contact_gap outputs)
-  ordered_json gaps = ordered_json::object();
+  std::vector<std::string> feet, gap_outputs;
   for (const char* b : {"calcn", "toes"}) {
     const std::string o = std::string("contact_gap/") + b + "_r/" + b + "_l";
-    if (indexOf(offered, o) < 0) continue;
-    const auto G = evaluateOutputs(plant, tr, {o});
-    gaps[b] = *std::min_element(G[0].begin(), G[0].end());
+    if (indexOf(offered, o) >= 0) feet.push_back(b), gap_outputs.push_back(o);
   }
+  const auto G = evaluateOutputs(plant, tr, gap_outputs);
+  ordered_json gaps = ordered_json::object();
+  for (size_t i = 0; i < feet.size(); ++i)
+    gaps[feet[i]] = *std::min_element(G[i].begin(), G[i].end());
   f.metrics["min_foot_gap_m"] = gaps;
   if (resimulate) f.metrics["resimulation"] = resimulation(run);
   f.curves_csv = g.curves_csv;
