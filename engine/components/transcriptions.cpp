@@ -2,10 +2,12 @@
 
 #include <IpIpoptApplication.hpp>
 #include <IpRegOptions.hpp>
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 
 #include "engine/config/registry.hpp"
+#include "engine/core/names.hpp"
 
 namespace dynopt {
 
@@ -23,6 +25,24 @@ void requireLimitedMemory(const char* type, const TranscriptionContext& ctx) {
 }  // namespace
 
 TranscriptionPtr buildCollocation(const CollocationOptions& c, const TranscriptionContext& ctx) {
+  if (!c.mesh_controls.empty() && c.controls != ControlMode::Nodes)
+    ctx.fail("mesh_controls", "is only used with controls: nodes (with controls: mesh every "
+                              "control already has a value at every collocation point)");
+  for (std::size_t k = 0; k < c.mesh_controls.size(); ++k) {
+    const auto& g = c.mesh_controls[k];
+    const auto& u = ctx.problem->controls;
+    auto matches = [&](const VariableInfo& v) { return globMatch(g, v.name); };
+    if (std::none_of(u.begin(), u.end(), matches))
+      ctx.fail("mesh_controls[" + std::to_string(k) + "]",
+               "'" + g + "' matches no control of this task (dynopt check lists them)");
+  }
+  const std::vector<bool> on_points = controlsOnPoints(*ctx.problem, c);
+  for (const ControlTie& t : ctx.problem->control_ties)
+    if (on_points[t.from] != on_points[t.to])
+      ctx.fail("mesh_controls", "'" + ctx.problem->controls[t.to].name + "' is tied to '" +
+                                    ctx.problem->controls[t.from].name +
+                                    "', but only one of the two is listed here: tied controls "
+                                    "share one parameterisation");
   return std::make_unique<DirectCollocation>(*ctx.problem, c);
 }
 

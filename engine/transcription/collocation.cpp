@@ -4,9 +4,18 @@
 #include <cmath>
 #include <sstream>
 
+#include "engine/core/names.hpp"
 #include "engine/transcription/scaling.hpp"
 
 namespace dynopt {
+
+std::vector<bool> controlsOnPoints(const Problem& problem, const CollocationOptions& opt) {
+  std::vector<bool> on(problem.nu(), opt.controls == ControlMode::MeshPoints);
+  for (int c = 0; c < problem.nu(); ++c)
+    for (const auto& g : opt.mesh_controls)
+      if (globMatch(g, problem.controls[c].name)) on[c] = true;
+  return on;
+}
 
 DirectCollocation::DirectCollocation(const Problem& problem, const CollocationOptions& opt)
     : problem_(problem), opt_(opt), nlp_(std::make_unique<AffineNlp>()) {
@@ -40,9 +49,12 @@ DirectCollocation::DirectCollocation(const Problem& problem, const CollocationOp
     return nlp.addVariable(v.name, v.bounds.lower, v.bounds.upper, v.guess, v.scale, v.offset);
   };
   const bool mesh_controls = opt_.controls == ControlMode::MeshPoints;
-  L.controls = mesh_controls ? ControlLayout(problem_, ControlLayout::Kind::Points, npts)
-                             : ControlLayout(problem_, ControlLayout::Kind::Nodes,
-                                             opt_.control_nodes);
+  const std::vector<bool> on_points = controlsOnPoints(problem_, opt_);
+  const bool mixed = !mesh_controls && !opt_.mesh_controls.empty();
+  L.controls = mixed ? ControlLayout(problem_, npts, opt_.control_nodes, on_points)
+               : mesh_controls
+                   ? ControlLayout(problem_, ControlLayout::Kind::Points, npts)
+                   : ControlLayout(problem_, ControlLayout::Kind::Nodes, opt_.control_nodes);
   L.state_tau = tau_;
   L.states.assign(npts, std::vector<int>(nx));
   for (int i = 0; i < npts; ++i) {
@@ -54,10 +66,10 @@ DirectCollocation::DirectCollocation(const Problem& problem, const CollocationOp
       scaleFromBounds(v.bounds, v.scale, x.scale, x.offset);
       L.states[i][s] = add(x);
     }
-    if (mesh_controls) L.controls.addSlot(i, add);
+    L.controls.addSlot(ControlLayout::Kind::Points, i, add);
   }
-  if (!mesh_controls)
-    for (int m = 0; m < opt_.control_nodes; ++m) L.controls.addSlot(m, add);
+  for (int m = 0; m < opt_.control_nodes && !mesh_controls; ++m)
+    L.controls.addSlot(ControlLayout::Kind::Nodes, m, add);
   for (int l = 0; l < np; ++l) {
     const auto& v = problem_.parameters[l];
     double sc, of;
@@ -104,9 +116,10 @@ DirectCollocation::DirectCollocation(const Problem& problem, const CollocationOp
         nlp.addConstraintRow(b, "defect/" + nm + "@" + std::to_string(k), 0.0, 0.0);
       }
     }
-    if (hs && opt_.interpolate_control_midpoints && mesh_controls)
+    if (hs && opt_.interpolate_control_midpoints)
       for (int j = 0; j < L.controls.numFree(); ++j) {
         const ControlLayout& cl = L.controls;
+        if (cl.kind(j) != ControlLayout::Kind::Points) continue;
         const int a = nlp.addAggregate(1.0);
         nlp.addLinear(a, nlp.var(cl.var(2 * k + 1, j)) + (-0.5) * nlp.var(cl.var(2 * k, j)) +
                              (-0.5) * nlp.var(cl.var(2 * k + 2, j)));

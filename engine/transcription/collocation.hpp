@@ -11,8 +11,9 @@
 ///    order).
 /// \f$h = (t_f - t_0)/N\f$; with a free final time h is affine in the tf variable.
 /// Controls are either values at every collocation point, or piecewise-linear *control nodes*
-/// shared by all points (the seed paper's parameterisation; first-order hold); tied controls
-/// are eliminated. Both are a `ControlLayout` (control_layout.hpp).
+/// shared by all points (the seed paper's parameterisation; first-order hold), or nodes for
+/// all but the `mesh_controls`, which keep their point values; tied controls are eliminated.
+/// All are a `ControlLayout` (control_layout.hpp).
 /// Path constraints are imposed at mesh points. Variables are scaled from their bounds.
 #include <array>
 #include <memory>
@@ -47,6 +48,9 @@ struct CollocationOptions {
   ControlMode controls = ControlMode::MeshPoints;
   int control_nodes = 16;                         ///< for ControlMode::Nodes (>= 2)
   bool interpolate_control_midpoints = false;     ///< HS: u_m = (u_k + u_{k+1}) / 2 as constraints
+  /// With ControlMode::Nodes: globs of the controls that keep a value at every collocation
+  /// point instead (e.g. "qdd/*", the accelerations of an implicit multibody plant).
+  std::vector<std::string> mesh_controls;
 
   template <class V>
   void visit(V& v) {
@@ -55,12 +59,19 @@ struct CollocationOptions {
       "controls as values at every collocation point (mesh) or piecewise-linear nodes");
     v("control_nodes", control_nodes, "-", "control nodes per control (controls: nodes)",
       {.min = 2, .max = 1e6});
+    v("mesh_controls", mesh_controls, "-",
+      "with controls: nodes, globs of the controls that keep a value at every collocation point "
+      "instead (e.g. [\"qdd/*\"]: implicit accelerations on the mesh, excitations on the nodes)");
     if (scheme == CollocationScheme::HermiteSimpson)
       v("interpolate_control_midpoints", interpolate_control_midpoints, "-",
         "constrain midpoint controls to u_m = (u_k + u_k+1) / 2");
   }
   bool operator==(const CollocationOptions&) const = default;
 };
+
+/// Which plant controls have a value at every collocation point: all with ControlMode::
+/// MeshPoints, those matching `mesh_controls` with ControlMode::Nodes.
+std::vector<bool> controlsOnPoints(const Problem& problem, const CollocationOptions& opt);
 
 class DirectCollocation final : public Transcription {
  public:

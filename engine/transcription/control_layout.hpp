@@ -33,6 +33,12 @@
 /// The transcription adds the variables (`addSlot`) where its variable order wants them:
 /// collocation interleaves slot k with the states of point k, shooting adds all nodes after the
 /// shooting-node states.
+///
+/// **Mixed layouts.** Collocation with `controls: nodes` may keep some controls on the points
+/// (`mesh_controls`, e.g. the implicit accelerations `qdd/*`, which must follow the dynamics at
+/// every point while the excitations take the paper's 16 nodes). Each free control then has the
+/// slots of its own kind (`kind(i)`, `numSlots(i)`, `slotTau(i)`); a tie joins controls of one
+/// kind only.
 #include <array>
 #include <string>
 #include <vector>
@@ -74,14 +80,22 @@ class ControlLayout {
   ControlLayout() = default;
   /// Layout of the problem's controls on `slots` equally spaced slots (>= 2).
   ControlLayout(const Problem& problem, Kind kind, int slots);
+  /// Mixed layout: plant control c on `points` point slots where on_points[c], else on `nodes`
+  /// node slots (both >= 2). Throws InputError when a tie joins a point and a node control.
+  ControlLayout(const Problem& problem, int points, int nodes, const std::vector<bool>& on_points);
 
-  Kind kind() const { return kind_; }
+  /// The kind of every control (uniform layouts only).
+  Kind kind() const;
   int numControls() const { return static_cast<int>(source_.size()); }  ///< plant controls
   int numFree() const { return static_cast<int>(free_.size()); }
   int numTied() const { return numControls() - numFree(); }
-  int numSlots() const { return static_cast<int>(tau_.size()); }
-  /// Normalised times of the slots (S values, 0 to 1).
-  const std::vector<double>& slotTau() const { return tau_; }
+  /// Slots and their normalised times (uniform layouts only).
+  int numSlots() const { return static_cast<int>(slotTau().size()); }
+  const std::vector<double>& slotTau() const;
+  /// Kind, number of slots and normalised slot times (0 to 1) of free control i.
+  Kind kind(int i) const { return kind_[i]; }
+  int numSlots(int i) const { return static_cast<int>(slotTau(i).size()); }
+  const std::vector<double>& slotTau(int i) const { return tau_[static_cast<int>(kind_[i])]; }
 
   /// Plant control of free control i.
   int plantControl(int i) const { return free_[i]; }
@@ -93,18 +107,27 @@ class ControlLayout {
 
   /// The NLP variable of free control i at slot k, before it is added.
   VariableSpec variable(int k, int i) const;
-  /// Adds the variables of slot k (free controls in order) through add(VariableSpec) -> id.
+  /// Adds the variables of slot k (free controls in order) through add(VariableSpec) -> id;
+  /// in a mixed layout, of the free controls of kind `only` alone.
   template <class Add>
   void addSlot(int k, Add&& add) {
-    for (int i = 0; i < numFree(); ++i) var_[k][i] = add(variable(k, i));
+    for (int i = 0; i < numFree(); ++i) var_[i][k] = add(variable(k, i));
   }
+  template <class Add>
+  void addSlot(Kind only, int k, Add&& add) {
+    for (int i = 0; i < numFree(); ++i)
+      if (kind_[i] == only) var_[i][k] = add(variable(k, i));
+  }
+  /// True when free controls of both kinds exist.
+  bool mixed() const;
   /// NLP variable of free control i at slot k (after addSlot).
-  int var(int k, int i) const { return var_[k][i]; }
+  int var(int k, int i) const { return var_[i][k]; }
 
   /// Plant control c at normalised time tau as weighted NLP variables (sign included).
   ControlTerms terms(int c, double tau) const;
 
-  /// "controls 2 x 51" or "controls 27 free (27 tied) x 16 nodes", for layout summaries.
+  /// "controls 2 free x 51, 0 tied", "controls 27 free x 16 nodes, 27 tied" or, mixed,
+  /// "controls 27 free x 16 nodes + 23 free x 101, 27 tied", for layout summaries.
   std::string summary() const;
 
  private:
@@ -112,12 +135,13 @@ class ControlLayout {
     int free = 0;
     double sign = 1.0;
   };
-  Kind kind_ = Kind::Nodes;
-  std::vector<double> tau_;
+  void init(const Problem& problem, int points, int nodes, const std::vector<bool>& on_points);
+  std::array<std::vector<double>, 2> tau_;  // slot times per kind (Points, Nodes)
+  std::vector<Kind> kind_;                   // per free control
   std::vector<int> free_;
   std::vector<Source> source_;
   std::vector<VariableInfo> info_;
-  std::vector<std::vector<int>> var_;  // [slot][free control]
+  std::vector<std::vector<int>> var_;  // [free control][slot]
 };
 
 }  // namespace dynopt

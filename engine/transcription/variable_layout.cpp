@@ -44,8 +44,8 @@ std::vector<bool> applyGuess(const Trajectory& g, const Problem& problem,
         sign = t.sign;
       }
     if (c < 0) continue;
-    for (int k = 0; k < cl.numSlots(); ++k)
-      put(cl.var(k, i), sign * at(g.controls, c, cl.slotTau()[k]));
+    for (int k = 0; k < cl.numSlots(i); ++k)
+      put(cl.var(k, i), sign * at(g.controls, c, cl.slotTau(i)[k]));
   }
   for (int l = 0; l < problem.np(); ++l) {
     const int c = indexOf(g.parameter_names, problem.parameters[l].name);
