@@ -36,20 +36,24 @@
 #   1. a forward simulation (not an optimisation) of the extensors ramped to full excitation
 #      from the start state until lift-off:
 #        dynopt jump guess squat_jump.yaml --step 0.0025 -o rollout.sto
-#   2. the task solved from it without the NLP point below (converged in 932 iterations, 860 s
-#      and 1078 s in two runs on the 2-core machine shared with other jobs; bit-identical
-#      solution.sto both times):
+#   2. the task solved from it without the NLP point below. The objective was flat to 8 digits
+#      from iteration ~1240 while L-BFGS did not meet the tolerances; stopped there (by hand
+#      at 1328 iterations, 3075 s on the 2-core machine, NLP evaluations 160 s):
 #        dynopt run squat_jump.yaml --set problem.guess.file=rollout.sto \
-#          --set 'problem.guess.nlp_point=""' -o R
-#   3. cp R/solution.sto squat_jump_guess.sto; cp R/nlp_point.csv squat_jump_nlp_point.csv
-# The NLP point (Ipopt's final variables and multipliers of step 2) makes a run of this task a
-# warm start: it converges in 1 iteration (~5 s with the metrics). A changed task of the same
-# mesh may start from it too, but then it is a start point, not a solution: with the effort
-# weight doubled, from the NLP point of another converged solve of this task (678 iterations
-# from a coarser rollout) Ipopt needed 89 iterations (161 s); from this file's point it was
-# still iterating after 223 iterations (killed at 955 s on the loaded machine). Another mesh
-# (transcription.intervals) or task layout cannot use it: the run says so and starts from the
-# guess file alone.
+#          --set 'problem.guess.nlp_point=""' --set solver.max_iterations=1328 -o R
+#   3. two warm restarts from its point (Solve_Succeeded in 10 iterations, 30 s; then 4, 11 s):
+#        dynopt run squat_jump.yaml --set 'problem.guess={file: "", result: R,
+#          nlp_point: R/nlp_point.csv}' -o R1        (and R2 from R1 in the same way)
+#   4. cp R2/solution.sto squat_jump_guess.sto; cp R2/nlp_point.csv squat_jump_nlp_point.csv
+# The NLP point (Ipopt's final variables and multipliers) makes a run of this task a warm
+# start: Solve_Succeeded in 1 iteration, 3.6 s solve. A changed task may start from it too,
+# but then it is a start point, not a solution; another mesh or task layout cannot use it:
+# the run says so and starts from the guess file alone.
+# Transcription: the paper's control parameterisation inside the collocation, as in
+# squat_jump_planar.yaml (whose task file gives the evidence): the 27 free excitations linear
+# between 16 nodes, the implicit accelerations at every one of 200 mesh points. The earlier
+# 50-interval task with excitations at every mesh point converged (932 iterations) to a jump
+# whose CVODES re-simulation did not leave the ground (apex 0.36 m lower).
 name: squat_jump
 plant:
   type: musculoskeletal
@@ -96,10 +100,8 @@ problem:
        at_final: false}
     - {name: toe_contact_l, type: bounds, variable: contact_clearance/l_toe, upper: 0.0,
        at_final: false}
-    # no contact sphere deeper than 3 mm in the ground (~780 N per sphere): the collocation
-    # mesh cannot follow the contact springs' ringing beyond that, and without the bound the
-    # optimiser gains height from the discretisation (measured on the planar task: re-simulated
-    # apex 6.0 cm below the solution's at 100 intervals without it, 3.9 cm with it)
+    # no contact sphere deeper than 3 mm in the ground (~780 N per sphere): it guides the solve
+    # from the forward-simulated push (squat_jump_planar.yaml gives the planar evidence)
     - {name: penetration, type: bounds, variable: "contact_clearance/*", lower: -0.003}
   endpoint_constraints:
     # lift-off at tf: every contact sphere of both feet at least 0.5 mm above the ground
@@ -115,8 +117,10 @@ problem:
     - {type: endpoint_value, variable: contact_clearance/l_toe, lower: 0.0005}
 transcription:
   type: trapezoidal
-  # 50 intervals: with 100 (20 605 variables) 615 L-BFGS iterations did not converge
-  intervals: 50
+  intervals: 200
+  controls: nodes
+  control_nodes: 16
+  mesh_controls: ["qdd/*"]
 solver:
   type: ipopt
   hessian: limited_memory

@@ -71,10 +71,11 @@ problem:
        at_final: false}
     - {name: toe_contact_l, type: bounds, variable: contact_clearance/l_toe, upper: 0.0,
        at_final: false}
-    # no contact sphere deeper than 3 mm in the ground (~780 N per sphere): the collocation
-    # mesh cannot follow the contact springs' ringing beyond that, and without the bound the
-    # optimiser gains height from the discretisation (measured: re-simulated apex 6.0 cm
-    # below the solution's at 100 intervals without it, 3.9 cm with it)
+    # no contact sphere deeper than 3 mm in the ground (~780 N per sphere). It guides the
+    # solve from the forward-simulated push: without it the same pipeline stops in a poorer
+    # optimum (objective -1.094 against -1.258 in 282 iterations); started from this task's
+    # solution, the task without it reaches -1.287 (jump 0.330 m, re-simulation -0.2 mm) but
+    # stalls near the optimum (552 iterations, dual infeasibility 0.07-0.5)
     - {name: penetration, type: bounds, variable: "contact_clearance/*", lower: -0.003}
   endpoint_constraints:
     # lift-off at tf: every contact sphere of both feet at least 0.5 mm above the ground
@@ -90,7 +91,18 @@ problem:
     - {type: endpoint_value, variable: contact_clearance/l_toe, lower: 0.0005}
 transcription:
   type: trapezoidal
-  intervals: 100
+  # The paper's control parameterisation: every free excitation (and the lumbar reserve) is
+  # linear between 16 equally spaced nodes, while the implicit accelerations qdd/* keep a value
+  # at every mesh point (they must follow the contact springs). With excitations at every mesh
+  # point the optimiser chatters them and the ground force between mesh points and gains height
+  # that the dynamics do not give: re-simulated apex 3.7 cm (100 intervals) and 0.54 m (200
+  # intervals, a 1 s pumping motion) below the solution's. With nodes and 200 intervals
+  # (2.4 ms, ~14 steps per contact-spring period) the CVODES re-simulation of the solution
+  # reaches the same apex to 0.2 mm; with nodes and 100 intervals (explicit dynamics), 1.8 cm.
+  intervals: 200
+  controls: nodes
+  control_nodes: 16
+  mesh_controls: ["qdd/*"]
 solver:
   type: ipopt
   hessian: limited_memory

@@ -3,9 +3,10 @@
 // run is a warm start that converges at once. The test fails when the task, the model or the
 // transcription changes so that the shipped point no longer matches the NLP or no longer solves
 // it: then regenerate both with the pipeline in the task file. (The cold-start pipeline itself
-// takes 15-20 min: scripts/bench_jump.sh 3d-cold.)
+// takes about an hour: scripts/bench_jump.sh 3d-cold.)
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -30,11 +31,18 @@ TEST(Jump3dWarmStart, ShippedGuessConvergesAtOnceWithThePapersHeightAndOrder) {
               "vertical GRF %.0f N, fore-aft %.0f N\n",
               s["iterations"].get<int>(), s["wall_seconds"].get<double>(), h, v,
               m["peak_vertical_grf_N"].get<double>(), m["peak_fore_aft_grf_N"].get<double>());
-  // the bands that this solution meets (the peak forces are above theirs: see README)
+  // the bands that this solution meets (the peak vertical force, 2536 N, is 1.4 %
+  // above its 2500 N: see README)
+  EXPECT_LE(m["peak_fore_aft_grf_N"].get<double>(), 400.0);
   EXPECT_GE(h, 0.32);
   EXPECT_LE(h, 0.42);
   EXPECT_GE(v, 2.0);
   EXPECT_LE(v, 2.6);
   EXPECT_TRUE(m["proximal_to_distal"].get<bool>());
   EXPECT_DOUBLE_EQ(m["max_reserve_control"].get<double>(), 0.0);
+  // dynamically consistent: the CVODES re-simulation of the excitations reaches the same apex
+  // within the 1 cm (measured: 0.3 mm)
+  const auto& rs = m["resimulation"];
+  ASSERT_TRUE(rs["completed"].get<bool>());
+  EXPECT_LT(std::abs(rs["apex_difference_m"].get<double>()), 0.01);
 }

@@ -50,9 +50,8 @@ TEST(JumpPlanarSolve, ColdStartPipelineConvergesToAConsistentJump) {
   EXPECT_GT(tf, 0.15);
   EXPECT_LT(tf, 0.9);
   // 3. dynamic consistency: CVODES re-simulation of the solution's controls (jump_metrics.json
-  // of the automatic post step). The issue asks for 1 cm; the 100-interval trapezoidal mesh
-  // gives about 4 cm today (see the task file), so this guards the present figure rather than
-  // the goal.
+  // of the automatic post step) within the issue's 1 cm (measured: 0.2 mm with the excitations
+  // on 16 nodes and 200 intervals; 3.7 cm with excitations at every point of 100 intervals)
   const auto m = nlohmann::json::parse(slurp(dir.path / "out" / "jump_metrics.json"));
   const auto& rs = m["resimulation"];
   ASSERT_TRUE(rs["completed"].get<bool>());
@@ -62,5 +61,5 @@ TEST(JumpPlanarSolve, ColdStartPipelineConvergesToAConsistentJump) {
               m["jump_height_m"].get<double>(), m["takeoff_velocity_m_s"].get<double>(),
               m["peak_vertical_grf_N"].get<double>(), m["peak_fore_aft_grf_N"].get<double>(),
               diff);
-  EXPECT_LT(std::abs(diff), 0.06);
+  EXPECT_LT(std::abs(diff), 0.01);
 }
