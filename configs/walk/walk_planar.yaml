@@ -38,10 +38,16 @@
 #       --set 'solver.ipopt={bound_push: "1e-8", bound_frac: "1e-8", mu_init: "1e-4"}'
 #   dynopt run configs/walk/walk_planar.yaml -o walk \
 #       --set 'problem.guess={file: "", result: s3, nlp_point: s3/nlp_point.csv}'
-#   cp walk/solution.sto configs/walk/walk_planar_guess.sto
-#   cp walk/nlp_point.csv configs/walk/walk_planar_nlp_point.csv
-# (These steps mapped the accelerations qdd/* too, 6 linearly dependent rows; the task without
-# them, from the point so made: the same objective in 3 iterations, whose files are shipped.)
+# (These steps mapped the accelerations qdd/* too, 6 linearly dependent rows, and ran on the
+# earlier transcription: 50 intervals with the excitations at every mesh point; add
+# --set 'transcription={type: trapezoidal, intervals: 50}' to each to rerun them.) Then the
+# transcription below, from that solution, and two warm restarts (449, 9 and 4 iterations):
+#   dynopt run configs/walk/walk_planar.yaml -o n1 --set 'problem.guess={file: "", result: walk}'
+#   dynopt run configs/walk/walk_planar.yaml -o n2 \
+#       --set 'problem.guess={file: "", result: n1, nlp_point: n1/nlp_point.csv}'
+#   (n3 from n2 in the same way, n4 from n3)
+#   cp n4/solution.sto configs/walk/walk_planar_guess.sto
+#   cp n4/nlp_point.csv configs/walk/walk_planar_nlp_point.csv
 # (1.3 m/s and 0.55 s with the model's Bhargava switches, then with the wide ones, then speed
 # and time free; 20 min in all on the loaded 2-core machine).
 # Run and post-process (walk_metrics.json, gait_curves.csv, walk_*.svg):
@@ -122,7 +128,16 @@ problem:
         - {from: "ft/*_l", to: "ft/*_r"}
         - {from: "e/*_r", to: "e/*_l"}
         - {from: "e/*_l", to: "e/*_r"}
-transcription: {type: trapezoidal, intervals: 50}
+transcription:
+  type: trapezoidal
+  # the excitations (and the lumbar reserve) linear between 16 nodes over the half cycle, the
+  # implicit accelerations at every mesh point (as the jump, configs/jump): the CVODES
+  # re-simulation of the solution follows the pelvis to 1.1 mm, against 0.20 m with the
+  # excitations at every point of 50 intervals (the optimiser chattered them)
+  intervals: 100
+  controls: nodes
+  control_nodes: 16
+  mesh_controls: ["qdd/*"]
 solver:
   type: ipopt
   hessian: limited_memory
