@@ -8,6 +8,7 @@
 
 #include "engine/config/registry.hpp"
 #include "engine/core/names.hpp"
+#include "engine/transcription/control_layout.hpp"
 
 namespace dynopt {
 
@@ -36,13 +37,12 @@ TranscriptionPtr buildCollocation(const CollocationOptions& c, const Transcripti
       ctx.fail("mesh_controls[" + std::to_string(k) + "]",
                "'" + g + "' matches no control of this task (dynopt check lists them)");
   }
-  const std::vector<bool> on_points = controlsOnPoints(*ctx.problem, c);
-  for (const ControlTie& t : ctx.problem->control_ties)
-    if (on_points[t.from] != on_points[t.to])
-      ctx.fail("mesh_controls", "'" + ctx.problem->controls[t.to].name + "' is tied to '" +
-                                    ctx.problem->controls[t.from].name +
-                                    "', but only one of the two is listed here: tied controls "
-                                    "share one parameterisation");
+  if (const ControlTie* t =
+          ControlLayout::tieAcrossKinds(*ctx.problem, controlsOnPoints(*ctx.problem, c)))
+    ctx.fail("mesh_controls", "'" + ctx.problem->controls[t->to].name + "' is tied to '" +
+                                  ctx.problem->controls[t->from].name +
+                                  "', but only one of the two is listed here: tied controls "
+                                  "share one parameterisation");
   return std::make_unique<DirectCollocation>(*ctx.problem, c);
 }
 

@@ -46,13 +46,11 @@ void ControlLayout::init(const Problem& problem, int points, int nodes,
     info_.push_back(problem.freeControlInfo(c));
   }
   for (int c = 0; c < nu; ++c)
-    if (const ControlTie* t = problem.tieOf(c)) {
-      source_[c] = {source_[t->from].free, t->sign};
-      if (on_points[c] != on_points[t->from])
-        throw InputError("control '" + problem.controls[c].name + "' is tied to '" +
-                         problem.controls[t->from].name + "', but only one of the two is in "
-                         "transcription.mesh_controls: tied controls share one parameterisation");
-    }
+    if (const ControlTie* t = problem.tieOf(c)) source_[c] = {source_[t->from].free, t->sign};
+  if (const ControlTie* t = tieAcrossKinds(problem, on_points))
+    throw InputError("control '" + problem.controls[t->to].name + "' is tied to '" +
+                     problem.controls[t->from].name + "', but only one of the two is in "
+                     "transcription.mesh_controls: tied controls share one parameterisation");
   for (int i = 0; i < numFree(); ++i) var_.emplace_back(numSlots(i), -1);
 }
 
@@ -62,6 +60,13 @@ ControlLayout::Kind ControlLayout::kind() const {
 }
 
 const std::vector<double>& ControlLayout::slotTau() const { return tau_[static_cast<int>(kind())]; }
+
+const ControlTie* ControlLayout::tieAcrossKinds(const Problem& problem,
+                                                const std::vector<bool>& on_points) {
+  for (const ControlTie& t : problem.control_ties)
+    if (on_points[t.from] != on_points[t.to]) return &t;
+  return nullptr;
+}
 
 bool ControlLayout::mixed() const {
   return std::any_of(kind_.begin(), kind_.end(), [](Kind k) { return k == Kind::Points; }) &&

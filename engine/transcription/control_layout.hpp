@@ -120,6 +120,10 @@ class ControlLayout {
   }
   /// True when free controls of both kinds exist.
   bool mixed() const;
+  /// The first tie of the problem that joins a control on the points with one on the nodes
+  /// (on_points: one flag per plant control), or nullptr: such a tie has no layout.
+  static const ControlTie* tieAcrossKinds(const Problem& problem,
+                                          const std::vector<bool>& on_points);
   /// NLP variable of free control i at slot k (after addSlot).
   int var(int k, int i) const { return var_[i][k]; }
 

@@ -167,8 +167,9 @@ TEST(MixedControls, AssembledNlpDerivativesMatchFiniteDifferences) {
     const auto r = checkNlp(t.nlp(), z, 2.5e-6, 1e-6);
     EXPECT_TRUE(r.ok(1e-6)) << r.max_error << " at " << r.worst << ", missing " << r.missing;
     EXPECT_GT(r.checked, 0);
-    if (scheme == CollocationScheme::HermiteSimpson)  // 8 midpoint rows, for u_b alone
+    if (scheme == CollocationScheme::HermiteSimpson) {  // 8 midpoint rows, for u_b alone
       EXPECT_EQ(m, 4 * 2 * 8 + 8);
+    }
   }
 }
 
