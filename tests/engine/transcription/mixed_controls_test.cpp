@@ -11,11 +11,11 @@
 
 #include "engine/components/transcriptions.hpp"
 #include "engine/function/derivative_check.hpp"
-#include "engine/solver/ipopt_solver.hpp"
 #include "engine/transcription/collocation.hpp"
 #include "engine/transcription/control_layout.hpp"
 #include "tests/support/integrators.hpp"
 #include "tests/support/task_fixture.hpp"
+#include "tests/support/tight_solve.hpp"
 
 using namespace dynopt;
 
@@ -51,23 +51,8 @@ CollocationOptions options(ControlMode mode, std::vector<std::string> mesh = {})
   return o;
 }
 
-struct Solved {
-  NlpResult r;
-  Trajectory traj;
-};
-
-Solved solve(DirectCollocation& t) {
-  IpoptOptions o;
-  o.hessian = HessianMode::Exact;
-  o.tolerance = 1e-10;
-  o.bound_relax_factor = 0.0;
-  o.progress = false;
-  Solved s;
-  s.r = IpoptSolver(o).solve(t.nlp());
-  EXPECT_TRUE(s.r.converged()) << s.r.ipopt_message;
-  s.traj = t.unpack(s.r.z.data());
-  return s;
-}
+using Solved = dynopt::testing::TightSolve;
+Solved solve(DirectCollocation& t) { return dynopt::testing::solveTight(t); }
 
 }  // namespace
 

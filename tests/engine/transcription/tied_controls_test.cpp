@@ -12,12 +12,12 @@
 #include <random>
 
 #include "engine/function/derivative_check.hpp"
-#include "engine/solver/ipopt_solver.hpp"
 #include "engine/transcription/collocation.hpp"
 #include "engine/transcription/control_layout.hpp"
 #include "engine/transcription/shooting.hpp"
 #include "tests/support/example_problems.hpp"
 #include "tests/support/integrators.hpp"
+#include "tests/support/tight_solve.hpp"
 
 using namespace dynopt;
 
@@ -74,24 +74,9 @@ std::vector<Method> methods() {
           {"multiple_shooting", shoot(4), true}};
 }
 
-struct Solved {
-  NlpResult r;
-  Trajectory traj;
-  int variables = 0;
-};
-
+using Solved = dynopt::testing::TightSolve;
 Solved solve(Transcription& t, bool shooting) {
-  IpoptOptions o;
-  o.hessian = shooting ? HessianMode::LimitedMemory : HessianMode::Exact;
-  o.tolerance = 1e-10;
-  o.bound_relax_factor = 0.0;
-  o.progress = false;
-  Solved s;
-  s.r = IpoptSolver(o).solve(t.nlp());
-  EXPECT_TRUE(s.r.converged()) << s.r.ipopt_message;
-  s.traj = t.unpack(s.r.z.data());
-  s.variables = t.nlp().numVariables();
-  return s;
+  return dynopt::testing::solveTight(t, shooting ? HessianMode::LimitedMemory : HessianMode::Exact);
 }
 
 /// One double integrator with twice the effort cost: the answer two tied integrators must give.
