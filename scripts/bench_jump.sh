@@ -3,11 +3,13 @@
 # jump task from its shipped guess REPEAT times and prints, per run, the solver status,
 # iterations, wall time and its split between NLP evaluations and Ipopt (from summary.json),
 # the apex height and the re-simulation's apex difference, then the medians.
-#   planar   configs/jump/squat_jump_planar.yaml from its shipped guess (the rollout: a cold start)
-#   3d       configs/jump/squat_jump.yaml from its shipped guess and NLP point (a warm start)
-#   3d-cold  the 3-D cold-start pipeline: dynopt jump guess (forward simulation), then the solve
-#            from it without the NLP point (the time printed is the solve's; the guess takes ~3 s)
-# Usage: scripts/bench_jump.sh [planar|3d|3d-cold|both] [REPEAT]      (default: planar 1)
+#   planar       configs/jump/squat_jump_planar.yaml from its shipped guess and NLP point (a
+#                warm start)
+#   planar-cold  its cold start: dynopt jump guess (forward simulation), then the solve from it
+#                without the NLP point (the time printed is the solve's; the guess takes ~1 s)
+#   3d, 3d-cold  the same for configs/jump/squat_jump.yaml (the 3-D cold solve takes about an
+#                hour; its guess ~3 s)
+# Usage: scripts/bench_jump.sh [planar|planar-cold|3d|3d-cold|both] [REPEAT]  (default: planar 1)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 . scripts/lib/median.sh
@@ -15,18 +17,18 @@ which=${1:-planar}
 repeat=${2:-1}
 tasks=()
 case "$which" in
-  planar) tasks=(configs/jump/squat_jump_planar.yaml) ;;
+  planar|planar-cold) tasks=(configs/jump/squat_jump_planar.yaml) ;;
   3d|3d-cold) tasks=(configs/jump/squat_jump.yaml) ;;
   both) tasks=(configs/jump/squat_jump_planar.yaml configs/jump/squat_jump.yaml) ;;
-  *) echo "usage: scripts/bench_jump.sh [planar|3d|3d-cold|both] [REPEAT]" >&2; exit 2 ;;
+  *) echo "usage: scripts/bench_jump.sh [planar|planar-cold|3d|3d-cold|both] [REPEAT]" >&2
+     exit 2 ;;
 esac
 [ -x build/dynopt ] || { echo "bench_jump: build/dynopt missing (scripts/setup.sh)" >&2; exit 2; }
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 cold=()
-if [ "$which" = 3d-cold ]; then
-  build/dynopt jump guess configs/jump/squat_jump.yaml --step 0.0025 -o "$out/rollout.sto" \
-    2>/dev/null
+if [ "${which%-cold}" != "$which" ]; then
+  build/dynopt jump guess "${tasks[0]}" --step 0.0025 -o "$out/rollout.sto" 2>/dev/null
   cold=(--set "problem.guess.file=$out/rollout.sto" --set 'problem.guess.nlp_point=""')
 fi
 for t in "${tasks[@]}"; do

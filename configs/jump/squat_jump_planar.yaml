@@ -25,9 +25,30 @@
 #     --q knee_angle_r=-1.3963 --q knee_angle_l=-1.3963 --q ankle_angle_r=0.5 \
 #     --q ankle_angle_l=0.5 --q lumbar_extension=-0.1745 --start-activation 0.05 \
 #     --reserve lumbar_extension --free 'pelvis_t?' --free 'ankle*' -o squat_start_planar.yaml)
-# Guess (squat_jump_planar_guess.sto): a forward simulation, not an optimisation, of the
-# extensors ramped to full excitation from the start state until lift-off:
-#   dynopt jump guess squat_jump_planar.yaml --step 0.0025 -o squat_jump_planar_guess.sto
+# Guess: this task's own converged solution (squat_jump_planar_guess.sto) with Ipopt's final
+# variables and multipliers (squat_jump_planar_nlp_point.csv), so that a run is a warm start
+# (Solve_Succeeded in 1 iteration, 1 s). Made without data or another solver, on the 2-core
+# machine shared with other jobs:
+#   1. a forward simulation, not an optimisation, of the extensors ramped to full excitation
+#      from the start state until lift-off:
+#        dynopt jump guess squat_jump_planar.yaml --step 0.0025 -o push.sto
+#   2. the task solved from it (the cold start that the test JumpPlanarSolve runs):
+#      Solve_Succeeded in 367 iterations, 209 s; jump height 0.2999 m:
+#        dynopt run squat_jump_planar.yaml --set problem.guess.file=push.sto \
+#          --set 'problem.guess.nlp_point=""' -o R
+#   3. the paper's method from it (squat_jump_planar_shooting.yaml): 80 iterations, then 168
+#      from that point (stopped, dual infeasibility flat at ~0.03): jump height 0.3061 m, a
+#      better local optimum than step 2's:
+#        dynopt run squat_jump_planar_shooting.yaml --set 'problem.guess={file: "", result: R}' \
+#          --set solver.max_iterations=80 -o S1
+#        dynopt run squat_jump_planar_shooting.yaml -o S2 \
+#          --set 'problem.guess={file: "", result: S1, nlp_point: S1/nlp_point.csv}'
+#   4. this task from the shooting solution: Solve_Succeeded in 381 iterations, 207 s; jump
+#      height 0.3062 m (the shooting's within 0.1 mm), re-simulated apex 0.4 mm higher:
+#        dynopt run squat_jump_planar.yaml -o C \
+#          --set 'problem.guess={file: "", result: S2, nlp_point: ""}'
+#   5. cp C/solution.sto squat_jump_planar_guess.sto
+#      cp C/nlp_point.csv squat_jump_planar_nlp_point.csv
 name: squat_jump_planar
 plant:
   type: musculoskeletal
@@ -52,6 +73,8 @@ problem:
     - {from: "e/*_r", to: "e/*_l"}
   guess:
     file: squat_jump_planar_guess.sto
+    nlp_point: squat_jump_planar_nlp_point.csv
+    # the lumbar reserve's start where the guess file lacks it (the forward-simulated push)
     values: {"tau/lumbar_extension": 0.53}
   costs:
     - {name: apex_height, type: endpoint_value, variable: com/apex_height, at: final,
@@ -73,8 +96,8 @@ problem:
        at_final: false}
     # no contact sphere deeper than 3 mm in the ground (~780 N per sphere). It guides the
     # solve from the forward-simulated push: without it the same pipeline stops in a poorer
-    # optimum (objective -1.094 against -1.258 in 282 iterations); started from this task's
-    # solution, the task without it reaches -1.287 (jump 0.330 m, re-simulation -0.2 mm) but
+    # optimum (objective -1.094 against -1.258 with it); started from the cold pipeline's
+    # 0.300 m solution (step 2 above), the task without it reaches -1.287 (jump 0.330 m, re-simulation -0.2 mm) but
     # stalls near the optimum (552 iterations, dual infeasibility 0.07-0.5)
     - {name: penetration, type: bounds, variable: "contact_clearance/*", lower: -0.003}
   endpoint_constraints:

@@ -3,10 +3,18 @@
 # forward-integrated by CVODES (multiple shooting over the 16 node segments, with
 # sensitivities); the goal, start state and constraints of squat_jump_planar.yaml, with
 # forward dynamics (shooting integrates the model itself; the implicit formulation is a
-# collocation device). Best started from a collocation solution of squat_jump_planar.yaml:
-#   dynopt run configs/jump/squat_jump_planar.yaml -o results/jump_planar
-#   dynopt run configs/jump/squat_jump_planar_shooting.yaml \
-#       --set problem.guess.result=results/jump_planar -o results/jump_planar_shooting
+# collocation device). Its guess is the collocation task's shipped solution (the issue's
+# "started from the collocation solution"):
+#   dynopt run configs/jump/squat_jump_planar_shooting.yaml -o results/jump_planar_shooting
+# Measured from that guess (2-core machine shared with other jobs, ~3 s per iteration, 97 %
+# of it in CVODES with sensitivities): the first iterate has the collocation's objective and
+# continuity defects of 1.5e-2; after 6-12 iterations the defects are below 1e-4 with the
+# jump height within 0.1 % of the collocation's (the test JumpPlanarShooting runs 8). Then
+# L-BFGS leaves this optimum (iteration 13 on: defects 4e-3 to 6e-2, apex 1.16 m after 40
+# iterations against 1.26 m): the shooting NLP has no converged solution from this start yet.
+# Started from the earlier, lower collocation optimum (0.2999 m), it climbed in 248
+# iterations to 0.3061 m (not converged, dual infeasibility ~0.03), the optimum the
+# collocation then converged to (squat_jump_planar.yaml's header, steps 3-4).
 name: squat_jump_planar_shooting
 plant:
   type: musculoskeletal
@@ -26,7 +34,7 @@ problem:
   tied_controls:
     - {from: "e/*_r", to: "e/*_l"}
   guess:
-    # the forward-simulated push; better: a collocation solution (--set, see above)
+    # the collocation task's converged solution (its states and excitations)
     file: squat_jump_planar_guess.sto
     values: {"tau/lumbar_extension": 0.53}
   costs:

@@ -1,6 +1,7 @@
 // The planar squat jump (configs/jump/squat_jump_planar.yaml) solved end to end by the
-// command-line tool: the cold-start pipeline regenerates the shipped guess exactly, the task
-// converges from it, and the solution is dynamically consistent to the stated tolerance.
+// command-line tool: the cold-start pipeline (forward-simulated push, then the solve from it
+// without the shipped NLP point) converges, and the solution is dynamically consistent to the
+// stated tolerance.
 // (The 3-D jump is a benchmark: scripts/bench_jump.sh 3d.)
 #include <gtest/gtest.h>
 
@@ -25,13 +26,12 @@ const fs::path kJumpDir = fs::path(DYNOPT_SOURCE_DIR) / "configs" / "jump";
 TEST(JumpPlanarSolve, ColdStartPipelineConvergesToAConsistentJump) {
   dynopt::testing::TempDir dir("jump_planar");
   const std::string task = "'" + (kJumpDir / "squat_jump_planar.yaml").string() + "'";
-  // 1. the guess: the forward-simulated push, byte for byte the shipped file
+  // 1. the guess: the forward-simulated push (no optimisation)
   auto r = runDynopt(dir.path, "jump guess " + task + " --step 0.0025 -o guess.sto");
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(slurp(dir.path / "guess.sto"), slurp(kJumpDir / "squat_jump_planar_guess.sto"))
-      << "the shipped guess is not what its command in the task file writes";
-  // 2. the solve from it
+  // 2. the solve from it, without the shipped NLP point (a cold start)
   r = runDynopt(dir.path, "run " + task + " --set problem.guess.file=guess.sto -o out "
+                          "--set 'problem.guess.nlp_point=\"\"' "
                           "--set output.report=false --set solver.progress=false");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto s = nlohmann::json::parse(slurp(dir.path / "out" / "summary.json"));
