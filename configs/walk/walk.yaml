@@ -26,10 +26,13 @@
 # obliques): no reserve actuators, no pelvis residuals.
 #
 # NOT YET CONVERGED: no run of this task has met Ipopt's tolerances (configs/walk/README.md,
-# "The 3-D walk"). The shipped guess and NLP point are its best iterate so far (203.17 J/m,
-# max violation 1.1e-5, dual infeasibility 0.17 against the acceptable 1e-2): a run is a warm
-# start from there that continues the search. Made from the kinematic template (no measured
-# data) by:
+# "The 3-D walk"). The shipped guess and NLP point are the best iterate of the transcription
+# below (run w100: 214.13 J/m, max violation 1.7e-2, dual infeasibility ~1; its CVODES
+# re-simulation follows the pelvis to 1.05 cm): a run is a warm start from there that continues
+# the search. Made from the kinematic template (no measured data) by the commands below; s1 to
+# e2 ran with the earlier transcription (50 intervals, the excitations at every mesh point;
+# walk_stage1.yaml includes this task's): add --set 'transcription={type: trapezoidal,
+# intervals: 50}' to each of them to rerun them.
 #   dynopt walk template configs/walk/walk.yaml -o configs/walk/walk_template.sto
 #   dynopt run configs/walk/walk_stage1.yaml -o s1 --set solver.max_iterations=2000 \
 #       --set plant.metabolic_velocity_smoothing=0 --set plant.metabolic_power_smoothing=0
@@ -48,9 +51,18 @@
 #       --set solver.limited_memory_max_history=30 \
 #       --set 'problem.guess={file: c4/solution.sto, nlp_point: ""}' \
 #       --set 'solver.ipopt={bound_push: "1e-8", bound_frac: "1e-8", mu_init: "1e-6"}'
-#   cp e2/solution.sto configs/walk/walk_guess.sto; cp e2/nlp_point.csv configs/walk/walk_nlp_point.csv
-# (s1 and s2 ran with an earlier map that also mirrored the accelerations, see above; b2, c3
-# and c4 were stopped by hand after the iterations given; 51 min in all on the 2-core machine.)
+# then the excitations on 16 nodes, first on 50 intervals, then on this task's 100:
+#   dynopt run configs/walk/walk.yaml -o n1 --set solver.max_iterations=1467 \
+#       --set 'transcription={type: trapezoidal, intervals: 50, controls: nodes,
+#              control_nodes: 16, mesh_controls: ["qdd/*"]}' \
+#       --set 'problem.guess={file: e2/solution.sto, nlp_point: ""}'
+#   dynopt run configs/walk/walk.yaml -o w100 --set solver.max_iterations=1000 \
+#       --set 'problem.guess={file: "", result: n1}'
+#   cp w100/solution.sto configs/walk/walk_guess.sto
+#   cp w100/nlp_point.csv configs/walk/walk_nlp_point.csv
+# (s1 and s2 ran with an earlier map that also mirrored the accelerations, see above; b2, c3,
+# c4 and n1 were stopped by hand after the iterations given; 51 min up to e2 and 65 min for n1
+# and w100 on the 2-core machine shared with other jobs.)
 # Run and post-process (walk_metrics.json with the CVODES re-simulation, gait_curves.csv):
 #   dynopt run configs/walk/walk.yaml -o results/walk
 name: walk
@@ -144,7 +156,16 @@ problem:
         - {from: "v/lumbar_bending", to: "v/lumbar_bending", sign: -1}
         - {from: "q/lumbar_rotation", to: "q/lumbar_rotation", sign: -1}
         - {from: "v/lumbar_rotation", to: "v/lumbar_rotation", sign: -1}
-transcription: {type: trapezoidal, intervals: 50}
+transcription:
+  type: trapezoidal
+  # the excitations linear between 16 nodes over the half cycle (the paper's parameterisation),
+  # the implicit accelerations at every point of 100 intervals: the CVODES re-simulation follows
+  # the pelvis to 1.05 cm, against 0.187 m with the excitations at every point of 50 intervals
+  # (the earlier task, run e2 in configs/walk/README.md)
+  intervals: 100
+  controls: nodes
+  control_nodes: 16
+  mesh_controls: ["qdd/*"]
 solver:
   type: ipopt
   hessian: limited_memory
