@@ -9,6 +9,11 @@
 #   dynopt run configs/jump/squat_jump.yaml -o results/jump
 #   dynopt run configs/jump/squat_jump_shooting.yaml \
 #       --set 'problem.guess={file: "", result: results/jump}' -o results/jump_shooting
+# Measured that way with --set solver.max_iterations=12 (2-core machine shared with a CI run,
+# 34 s per iteration, 99 % in CVODES): continuity defects 1.48e-2 -> 9.3e-6 by iteration 12,
+# jump 0.3991 m against the collocation's 0.3997 m (-0.15 %), re-simulated apex 0.0 mm. Not
+# converged: a 34-iteration run left this optimum (objective -1.195 against -1.360), then
+# CVODES failed (CV_CONV_FAILURE).
 name: squat_jump_shooting
 plant:
   type: musculoskeletal
