@@ -250,6 +250,24 @@ std::string summaryJson(const Solution& s) {
                              {"ok", d.ok(1e-6)},
                              {"verdict", d.verdict(1e-6)}};
   }
+  if (s.stationarity) {
+    const StationarityReport& st = *s.stationarity;
+    auto& o = j["stationarity"] = nlohmann::ordered_json::object();
+    o["about"] = "residual of df/dz + J^T lambda - z_L + z_U at the final point, NLP variables";
+    o["max_abs"] = num(st.max_abs);
+    o["rms"] = num(st.rms);
+    auto& l = o["largest"] = nlohmann::ordered_json::array();
+    for (const auto& e : st.largest) l.push_back({{"variable", e.name}, {"residual", num(e.value)}});
+    auto& g = o["groups"] = nlohmann::ordered_json::array();
+    for (const auto& e : st.groups)
+      g.push_back({{"group", e.name},
+                   {"max_abs", num(e.value)},
+                   {"variables", e.count},
+                   {"share_of_squares", num(e.share)}});
+    auto& v = o["largest_violations"] = nlohmann::ordered_json::array();
+    for (const auto& e : st.violations)
+      v.push_back({{"constraint", e.name}, {"outside_by", num(e.value)}});
+  }
   j["task_file"] = s.task_file;
   j["dynopt_version"] = dynoptVersion();
   return j.dump(2) + "\n";

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/function/derivative_check.hpp"
+#include "engine/function/stationarity.hpp"
 #include "engine/io/nlp_point_io.hpp"
 #include "engine/io/trajectory.hpp"
 #include "engine/solver/ipopt_solver.hpp"
@@ -54,6 +55,9 @@ struct Solution {
   /// Ipopt's final primal-dual point with the NLP's names (nlp_point.csv; absent when Ipopt
   /// ended before reporting one, or the results are not its final iterate)
   std::optional<NamedNlpPoint> nlp_point;
+  /// the stationarity residual at Ipopt's final primal-dual point (summary.json
+  /// "stationarity"; absent when there is no such point)
+  std::optional<StationarityReport> stationarity;
 };
 
 }  // namespace dynopt

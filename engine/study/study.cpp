@@ -533,11 +533,20 @@ Solution Study::solve() {
     for (int j = 0; j < nlp.numVariables(); ++j) p.variables.push_back(nlp.variableName(j));
     for (int i = 0; i < nlp.numConstraints(); ++i) p.constraints.push_back(nlp.constraintName(i));
     s.nlp_point = std::move(p);
+    s.stationarity = stationarity(nlp, r.z, r.lambda, r.z_lower, r.z_upper);
   }
   log("dynopt: " + s.status + " (" + s.ipopt_status_name + ") after " +
       std::to_string(s.iterations) + " iterations; objective " + fmt("%.10g", s.objective) +
       ", max violation " + fmt("%.2e", s.max_constraint_violation) + ", " +
       fmt("%.3f", s.solve_seconds) + " s (NLP evaluations " + fmt("%.3f", s.eval_seconds) + " s)");
+  if (s.stationarity && !s.converged && !s.stationarity->groups.empty()) {
+    const StationarityReport& st = *s.stationarity;
+    std::string where;
+    for (size_t k = 0; k < std::min<size_t>(3, st.groups.size()); ++k)
+      where += (k ? ", " : "") + st.groups[k].name + " " + fmt("%.2e", st.groups[k].value);
+    log("dynopt: stationarity residual max " + fmt("%.2e", st.max_abs) + " (NLP variables), " +
+        "largest in " + where + " (summary.json \"stationarity\")");
+  }
   return s;
 }
 
