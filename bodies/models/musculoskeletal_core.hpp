@@ -76,6 +76,7 @@ struct MusculoskeletalPlant::Core {
   SkeletonModel skel;
   int nq = 0, nm = 0, nc = 0, nr = 0;
   bool implicit = false;
+  double residual_scale = 1.0;  ///< implicit residual rows divided by this (N m or N)
   std::vector<std::string> coord_names, muscle_names, body_names;
   std::vector<HillMuscle> muscles;
   std::vector<MusclePathPtr> paths;

@@ -8,8 +8,9 @@ namespace dynopt::bodies::detail {
 
 namespace {
 
-/// Implicit multibody residual ID(q, v, qdd) - tau(q, v, F~T, u) (N m or N), one row per
-/// coordinate; imposed as an equality path constraint when qdd are controls.
+/// Implicit multibody residual (ID(q, v, qdd) - tau(q, v, F~T, u)) / residual_scale (N m or N
+/// over the scale's unit), one row per coordinate; imposed as an equality path constraint when
+/// qdd are controls.
 class ImplicitResidual final : public CoreFunction {
  public:
   explicit ImplicitResidual(std::shared_ptr<const Core> c)
@@ -34,7 +35,8 @@ class ImplicitResidual final : public CoreFunction {
     for (int i = 0; i < c.nq; ++i) ws.qdd[i] = w[c.iqdd(i)];
     inverseDynamics(c.skel, ws.sk, InVector<double>(ws.q), InVector<double>(ws.v),
                     InVector<double>(ws.qdd), OutVector<double>(ws.id));
-    for (int i = 0; i < c.nq; ++i) y[i] = ws.id[i] - ws.tau[i];
+    const double inv = 1.0 / c.residual_scale;
+    for (int i = 0; i < c.nq; ++i) y[i] = (ws.id[i] - ws.tau[i]) * inv;
   }
   void doEvalJacobian(FunctionWorkspace* b, const double* w, double* y,
                       double* jac) const override {
@@ -51,13 +53,15 @@ class ImplicitResidual final : public CoreFunction {
     dR_dv -= ws.dtau_dv;
     Eigen::MatrixXd& M = ws.Mi;
     massMatrix(c.skel, ws.sk, InVector<double>(ws.q), OutMatrix<double>(M));
+    const double inv = 1.0 / c.residual_scale;
     size_t s = 0;
     for (int i = 0; i < nq; ++i) {
-      for (int j = 0; j < nq; ++j) jac[s++] = dR_dq(i, j);
-      for (int j = 0; j < nq; ++j) jac[s++] = dR_dv(i, j);
-      for (int m = 0; m < c.nm; ++m) jac[s++] = -ws.dtau_dft(i, m);
-      for (int r = 0; r < c.nr; ++r) jac[s++] = c.reserve_coord[r] == i ? -c.reserve_scale : 0.0;
-      for (int j = 0; j < nq; ++j) jac[s++] = M(i, j);
+      for (int j = 0; j < nq; ++j) jac[s++] = dR_dq(i, j) * inv;
+      for (int j = 0; j < nq; ++j) jac[s++] = dR_dv(i, j) * inv;
+      for (int m = 0; m < c.nm; ++m) jac[s++] = -ws.dtau_dft(i, m) * inv;
+      for (int r = 0; r < c.nr; ++r)
+        jac[s++] = c.reserve_coord[r] == i ? -c.reserve_scale * inv : 0.0;
+      for (int j = 0; j < nq; ++j) jac[s++] = M(i, j) * inv;
     }
   }
 };

@@ -47,6 +47,9 @@ void MusculoskeletalPlantOptions::validate(const ConfigChecker& c) const {
   if (c.given("acceleration_bound") && !implicit_multibody &&
       acceleration_bound != MusculoskeletalPlantOptions{}.acceleration_bound)
     c.fail("acceleration_bound", "is only used with implicit_multibody: true");
+  if (c.given("implicit_residual_scale") && !implicit_multibody &&
+      implicit_residual_scale != MusculoskeletalPlantOptions{}.implicit_residual_scale)
+    c.fail("implicit_residual_scale", "is only used with implicit_multibody: true");
 }
 
 }  // namespace dynopt::bodies

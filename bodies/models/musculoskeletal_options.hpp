@@ -79,6 +79,8 @@ struct MusculoskeletalPlantOptions {
   MetabolicModel metabolic_model = MetabolicModel::ModelFile;
   bool implicit_multibody = false;     ///< accelerations as controls + ID residual
   double acceleration_bound = 1000.0;  ///< |qdd| bound in the implicit form (rad/s^2 or m/s^2)
+  /// The implicit form's residual rows are (ID - tau) / implicit_residual_scale (N m or N).
+  double implicit_residual_scale = 1.0;
   /// Muscles (names or globs) modelled with a rigid tendon (no ft/ state); the others keep the
   /// elastic tendon and its tendon-force state.
   std::vector<std::string> rigid_tendons;
@@ -112,6 +114,12 @@ struct MusculoskeletalPlantOptions {
     v("acceleration_bound", acceleration_bound, "rad/s^2 or m/s^2",
       "bound of the acceleration controls: |qdd/*| <= bound (implicit_multibody only)",
       {.min = 0.0, .min_exclusive = true});
+    v("implicit_residual_scale", implicit_residual_scale, "N m or N",
+      "the inverse-dynamics residual path constraint is imposed as (ID - tau) / scale = 0, so "
+      "Ipopt's absolute constraint tolerances (solver.constraint_tolerance, its "
+      "acceptable_constr_viol_tol 1e-2) hold in units of scale N m (implicit_multibody only; "
+      "the solution is the same, the constraint multipliers are scale times larger)",
+      {.min = 0.0, .min_exclusive = true});
     v("rigid_tendons", rigid_tendons, "-",
       "muscle names or globs modelled with a rigid tendon (tendon at its slack length, fibre "
       "velocity from the musculotendon velocity, no ft/<muscle> state; for tendons short next to "
@@ -134,8 +142,8 @@ struct MusculoskeletalPlantOptions {
       "total rate >= 0 (0 = its 0.01 W/kg)",
       {.min = 0.0});
   }
-  /// Cross-field checks: no empty globs; acceleration_bound (other than its default) only with
-  /// implicit_multibody.
+  /// Cross-field checks: no empty globs; acceleration_bound and implicit_residual_scale (other
+  /// than their defaults) only with implicit_multibody.
   void validate(const ConfigChecker& c) const;
   bool operator==(const MusculoskeletalPlantOptions&) const = default;
 };

@@ -51,6 +51,7 @@ MusculoskeletalPlant::MusculoskeletalPlant(const ModelDescription& model,
   c->nm = static_cast<int>(model.muscles.size());
   c->nc = static_cast<int>(model.contacts.size());
   c->implicit = opt.implicit_multibody;
+  c->residual_scale = opt.implicit_residual_scale;
   c->coord_names = c->skel.coordinateNames();
   for (int b = 0; b < c->skel.numBodies(); ++b) c->body_names.push_back(c->skel.body(b).spec.name);
   if (static_cast<int>(paths.size()) != c->nm)

@@ -25,14 +25,17 @@
 # 3 cm; the spheres are 2 cm across), and the back has its own muscles (erector spinae,
 # obliques): no reserve actuators, no pelvis residuals.
 #
-# NOT YET CONVERGED: no run of this task has met Ipopt's tolerances (configs/walk/README.md,
-# "The 3-D walk"). The shipped guess and NLP point are the best iterate of the transcription
-# below (run w100: 214.13 J/m, max violation 1.7e-2, dual infeasibility ~1; its CVODES
-# re-simulation follows the pelvis to 1.05 cm): a run is a warm start from there that continues
-# the search. Made from the kinematic template (no measured data) by the commands below; s1 to
-# e2 ran with the earlier transcription (50 intervals, the excitations at every mesh point;
-# walk_stage1.yaml includes this task's): add --set 'transcription={type: trapezoidal,
-# intervals: 50}' to each of them to rerun them.
+# CONVERGED TO IPOPT'S ACCEPTABLE LEVEL (configs/walk/README.md, "The 3-D walk"): the shipped
+# guess and NLP point are run w4's final point (214.12 J/m; one run on the way, e3, met the full
+# tolerance 1e-4: Solve_Succeeded, 214.1246 J/m); a run is a warm start from it that Ipopt ends
+# at its acceptable level (a scaled error <= 1e-2 in 15 iterations in a row: 23 to 253
+# iterations, 16 to 170 s, in the runs of this session). Its CVODES re-simulation follows the
+# pelvis to 1.05 cm. Made from the kinematic template (no measured data) by the commands below;
+# s1 to e2 ran with the earlier transcription (50 intervals, the excitations at every mesh
+# point; walk_stage1.yaml includes this task's): add --set 'transcription={type: trapezoidal,
+# intervals: 50}' to each of them to rerun them; s1 to w100 ran before the residual scale and
+# the objective scaling below: add --set plant.implicit_residual_scale=1
+# --set 'solver.ipopt={obj_scaling_factor: "1", mu_init: "0.1"}' to rerun them as they ran.
 #   dynopt walk template configs/walk/walk.yaml -o configs/walk/walk_template.sto
 #   dynopt run configs/walk/walk_stage1.yaml -o s1 --set solver.max_iterations=2000 \
 #       --set plant.metabolic_velocity_smoothing=0 --set plant.metabolic_power_smoothing=0
@@ -58,8 +61,19 @@
 #       --set 'problem.guess={file: e2/solution.sto, nlp_point: ""}'
 #   dynopt run configs/walk/walk.yaml -o w100 --set solver.max_iterations=1000 \
 #       --set 'problem.guess={file: "", result: n1}'
-#   cp w100/solution.sto configs/walk/walk_guess.sto
-#   cp w100/nlp_point.csv configs/walk/walk_nlp_point.csv
+# then this file's objective scaling and small initial barrier, first with the residual in N m
+# (e3: Solve_Succeeded, 380 iterations, 559 s), then in units of 10 N m (its multipliers times
+# 10) for w3 and w4 (acceptable level, 96 and 97 iterations, 67 and 73 s):
+#   dynopt run configs/walk/walk.yaml -o e3 --set plant.implicit_residual_scale=1 \
+#       --set 'problem.guess={file: "", result: w100, nlp_point: w100/nlp_point.csv}'
+#   awk -F, -v OFS=, '$1 == "g" && $5 ~ /^path\/inverse_dynamics_residual/ \
+#       {$2 = sprintf("%.17g", 10 * $2)} 1' e3/nlp_point.csv > e3_nlp_point_10.csv
+#   dynopt run configs/walk/walk.yaml -o w3 \
+#       --set 'problem.guess={file: "", result: e3, nlp_point: e3_nlp_point_10.csv}'
+#   dynopt run configs/walk/walk.yaml -o w4 \
+#       --set 'problem.guess={file: "", result: w3, nlp_point: w3/nlp_point.csv}'
+#   cp w4/solution.sto configs/walk/walk_guess.sto
+#   cp w4/nlp_point.csv configs/walk/walk_nlp_point.csv
 # (s1 and s2 ran with an earlier map that also mirrored the accelerations, see above; b2, c3,
 # c4 and n1 were stopped by hand after the iterations given; 51 min up to e2 and 65 min for n1
 # and w100 on the 2-core machine shared with other jobs.)
@@ -74,6 +88,11 @@ plant:
   contact_smoothing: 1.0e-3
   metabolic_velocity_smoothing: 0.05
   metabolic_power_smoothing: 1.0
+  # the inverse-dynamics residual rows in units of 10 N m (10 N on the pelvis translations):
+  # Ipopt's absolute constraint tolerances (its acceptable level: 1e-2) then mean 0.1 N m of
+  # residual joint moment; in N m the residual rows alone kept the run from ever being
+  # acceptable (1.7e-2 N m at w100; configs/walk/README.md, run w1)
+  implicit_residual_scale: 10.0
 problem:
   # half cycle: 0.3 .. 0.8 s (cadence 75 .. 200 steps/min)
   time: {initial: 0.0, final: [0.3, 0.8], final_guess: 0.55}
@@ -173,3 +192,12 @@ solver:
   max_iterations: 3000
   tolerance: 1.0e-4
   acceptable_tolerance: 1.0e-2
+  ipopt:
+    # the objective is ~214 J/m: scaled by 0.01 its gradient is O(1) next to the constraints',
+    # and Ipopt's dual-infeasibility tolerances become relative to the cost (an absolute 1e-4
+    # on 214 J/m was never reached: dual 0.2-2 for 3000 iterations, runs c3-w100 in
+    # configs/walk/README.md)
+    obj_scaling_factor: "0.01"
+    # the task starts from its shipped NLP point (a warm start at the barrier's end, mu 1e-11):
+    # Ipopt's default 0.1 would first pull the point away from its active bounds
+    mu_init: "1e-6"

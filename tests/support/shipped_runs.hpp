@@ -15,11 +15,14 @@ namespace dynopt::testing {
 
 /// `dynopt run configs/<task> -o <dir>/out` without the report and progress lines; expects exit
 /// 0 and a warm start from the shipped point. Returns summary.json (null on failure).
+/// `extra` is appended to the command line (e.g. an iteration cap).
 inline nlohmann::json runShippedWarmStart(const std::filesystem::path& dir,
-                                          const std::string& task) {
+                                          const std::string& task,
+                                          const std::string& extra = "") {
   const std::filesystem::path file = std::filesystem::path(DYNOPT_SOURCE_DIR) / "configs" / task;
   const auto r = runDynopt(dir, "run '" + file.string() + "' -o out "
-                                "--set output.report=false --set solver.progress=false");
+                                "--set output.report=false --set solver.progress=false " +
+                                    extra);
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("warm start"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("nlp_point not used"), std::string::npos) << r.err;

@@ -187,6 +187,37 @@ TEST(MusculoskeletalPlant, ImplicitFormDerivativesAndConsistency) {
   }
 }
 
+TEST(MusculoskeletalPlant, ImplicitResidualScaleDividesTheRowsAndTheirJacobian) {
+  MusculoskeletalPlantOptions o;
+  o.reserve_coordinates = {"*"};
+  o.reserve_optimal_force = 20.0;
+  o.implicit_multibody = true;
+  MusculoskeletalPlant unit(smallModel(), smallPaths(), o);
+  o.implicit_residual_scale = 8.0;
+  MusculoskeletalPlant scaled(smallModel(), smallPaths(), o);
+  const auto f1 = unit.pathConstraints().at(0).fn;
+  const auto f8 = scaled.pathConstraints().at(0).fn;
+  auto w = randomState(unit, 9u);
+  for (int i = 0; i < 3; ++i) w[unit.pointLayout().u(2 + 3 + i)] = 4.0 * (i - 1);
+  std::vector<double> r1(3), r8(3), j1(f1->jacobianSparsity().size()),
+      j8(f8->jacobianSparsity().size());
+  auto ws1 = f1->createWorkspace();
+  auto ws8 = f8->createWorkspace();
+  f1->evalJacobian(ws1.get(), w.data(), r1.data(), j1.data());
+  f8->evalJacobian(ws8.get(), w.data(), r8.data(), j8.data());
+  ASSERT_EQ(j1.size(), j8.size());
+  double largest = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(r8[i], r1[i] / 8.0, 1e-12 * (1.0 + std::abs(r1[i])));
+    largest = std::max(largest, std::abs(r1[i]));
+  }
+  EXPECT_GT(largest, 1.0);  // a point off the dynamics: the residual is not 0 / 8
+  for (size_t k = 0; k < j1.size(); ++k)
+    EXPECT_NEAR(j8[k], j1[k] / 8.0, 1e-12 * (1.0 + std::abs(j1[k])));
+  const auto c = checkPointFunction(*f8, w, 1e-6, 1e-6);
+  EXPECT_TRUE(c.ok(1e-6)) << c.max_error << " at " << c.worst << " missing " << c.missing;
+}
+
 TEST(MusculoskeletalPlant, RigidTendonsLayoutAndErrors) {
   MusculoskeletalPlantOptions o;
   o.rigid_tendons = {"bi*"};

@@ -255,6 +255,12 @@ TEST_F(MusculoskeletalTask, BadInputFailsAtTheKey) {
   EXPECT_NE(e.find("plant.acceleration_bound: is only used with implicit_multibody"),
             std::string::npos)
       << e;
+  e = error(taskText(kPlanar.string(), "  implicit_residual_scale: 10\n"));
+  EXPECT_NE(e.find("plant.implicit_residual_scale: is only used with implicit_multibody"),
+            std::string::npos)
+      << e;
+  e = error(taskText(kPlanar.string(), "  implicit_multibody: true\n  implicit_residual_scale: 0\n"));
+  EXPECT_NE(e.find("plant.implicit_residual_scale"), std::string::npos) << e;
   // a malformed model file reports its own file and line
   std::ofstream(d.path / "bad_model.yaml") << "name: x\nbodies:\n  - name: pelvis\n    mas: 1\n";
   e = error(taskText("bad_model.yaml"));
