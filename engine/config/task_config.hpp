@@ -223,6 +223,7 @@ struct OutputConfig {
   std::string dir;  ///< results folder; empty = results/<name> (relative to the current dir)
   bool write_sto = true;
   bool write_nlp_point = true;
+  bool stationarity = true;
   bool report = true;
 
   template <class V>
@@ -233,6 +234,11 @@ struct OutputConfig {
     v("write_nlp_point", write_nlp_point, "-",
       "also write nlp_point.csv (Ipopt's final variables and multipliers, for "
       "problem.guess.nlp_point)");
+    v("stationarity", stationarity, "-",
+      "report in summary.json where Ipopt's final point fails optimality (the residual of the "
+      "Lagrangian's gradient by variable and group, the constraints furthest outside their "
+      "bounds); costs one gradient and Jacobian evaluation after the solve (with shooting, one "
+      "integration with sensitivities)");
     v("report", report, "-",
       "write report.html after the run, a self-contained page with the summary, plots and an "
       "animation, for plants that have a report post step (dynopt describe post_step); "

@@ -31,7 +31,14 @@ StationarityReport stationarity(Nlp& nlp, const std::vector<double>& z,
                                 const std::vector<double>& lambda,
                                 const std::vector<double>& z_lower,
                                 const std::vector<double>& z_upper, int top) {
-  const std::vector<double> r = stationarityResidual(nlp, z, lambda, z_lower, z_upper);
+  std::vector<double> r = stationarityResidual(nlp, z, lambda, z_lower, z_upper);
+  const size_t n = z.size(), m = lambda.size();
+  std::vector<double> zl(n), zu(n), gl(m), gu(m), g(m);
+  nlp.bounds(zl.data(), zu.data(), gl.data(), gu.data());
+  // a fixed variable (equal bounds) is a parameter to Ipopt, which returns no bound multipliers
+  // for it: its residual says nothing, and it is left out
+  for (size_t j = 0; j < n; ++j)
+    if (zl[j] == zu[j]) r[j] = 0.0;
   StationarityReport rep;
   const size_t keep = static_cast<size_t>(std::max(top, 0));
   double sum2 = 0.0;
@@ -66,9 +73,6 @@ StationarityReport stationarity(Nlp& nlp, const std::vector<double>& z,
             [](const StationarityEntry& a, const StationarityEntry& b) { return a.value > b.value; });
   if (rep.groups.size() > keep) rep.groups.resize(keep);
 
-  const size_t n = z.size(), m = lambda.size();
-  std::vector<double> zl(n), zu(n), gl(m), gu(m), g(m);
-  nlp.bounds(zl.data(), zu.data(), gl.data(), gu.data());
   nlp.constraints(z.data(), g.data());
   auto outside = [](double v, double lo, double hi) {
     return std::max({lo - v, v - hi, 0.0});

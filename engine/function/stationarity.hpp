@@ -10,7 +10,9 @@
 /// based scaling of the objective and of each constraint row multiplies r by the objective's
 /// factor). This report gives the same residual in the NLP's variables, by variable and by
 /// variable group (the name before '@': one state or control over the mesh), so that a user
-/// can see which part of a problem holds the dual infeasibility up when a solve stalls.
+/// can see which part of a problem holds the dual infeasibility up when a solve stalls. Fixed
+/// variables (equal bounds) are left out of the report (r_j = 0): Ipopt treats them as
+/// parameters and returns no bound multipliers for them.
 #include <string>
 #include <vector>
 

@@ -533,7 +533,8 @@ Solution Study::solve() {
     for (int j = 0; j < nlp.numVariables(); ++j) p.variables.push_back(nlp.variableName(j));
     for (int i = 0; i < nlp.numConstraints(); ++i) p.constraints.push_back(nlp.constraintName(i));
     s.nlp_point = std::move(p);
-    s.stationarity = stationarity(nlp, r.z, r.lambda, r.z_lower, r.z_upper);
+    if (task_.config.output.stationarity)
+      s.stationarity = stationarity(nlp, r.z, r.lambda, r.z_lower, r.z_upper);
   }
   log("dynopt: " + s.status + " (" + s.ipopt_status_name + ") after " +
       std::to_string(s.iterations) + " iterations; objective " + fmt("%.10g", s.objective) +

@@ -144,6 +144,39 @@ TEST_F(StudyTest, WarmStartFromTheNlpPointOfAnEarlierRun) {
   EXPECT_FALSE(fs::exists(t.path / "none" / "nlp_point.csv"));
 }
 
+// The stationarity report of a run (summary.json "stationarity"): at a tight solution the
+// residual of the Lagrangian's gradient is at Ipopt's tolerance (the fixed end states, which
+// Ipopt returns no multipliers for, left out), and it names the variable groups; a run stopped after one iteration is far from stationary; output.stationarity: false
+// leaves it out.
+TEST_F(StudyTest, StationarityReportOfARun) {
+  TempDir t;
+  const std::string text = dynopt::testing::doubleIntegratorTask(
+      "transcription: { type: hermite_simpson, intervals: 10 }\n"
+      "solver: { type: ipopt, tolerance: 1.0e-9, progress: false }\n");
+  const RunOutcome done =
+      dynopt::testing::runTaskText(reg, text, t.path / "done", {"plant.control_bound=5"});
+  ASSERT_TRUE(done.solution.converged);
+  ASSERT_TRUE(done.solution.stationarity.has_value());
+  const StationarityReport& st = *done.solution.stationarity;
+  EXPECT_LT(st.max_abs, 1e-6);
+  EXPECT_FALSE(st.groups.empty());
+  for (const auto& v : st.violations) EXPECT_LT(v.value, 1e-6) << v.name;
+  const std::string summary = dynopt::testing::slurp(t.path / "done" / "summary.json");
+  EXPECT_NE(summary.find("\"stationarity\""), std::string::npos);
+  EXPECT_NE(summary.find("\"largest_violations\""), std::string::npos);
+
+  const RunOutcome early = dynopt::testing::runTaskText(
+      reg, text, t.path / "early", {"plant.control_bound=5", "solver.max_iterations=1"});
+  ASSERT_TRUE(early.solution.stationarity.has_value());
+  EXPECT_GT(early.solution.stationarity->max_abs, 1e3 * st.max_abs);
+
+  const RunOutcome off = dynopt::testing::runTaskText(
+      reg, text, t.path / "off", {"plant.control_bound=5", "output.stationarity=false"});
+  EXPECT_FALSE(off.solution.stationarity.has_value());
+  EXPECT_EQ(dynopt::testing::slurp(t.path / "off" / "summary.json").find("\"stationarity\""),
+            std::string::npos);
+}
+
 TEST_F(StudyTest, BadNlpPointFileIsAnErrorAtItsKey) {
   TempDir t;
   const auto bad = t.write("p.csv", "kind,value,z_lower,z_upper,name\nx,1,0,0\n");
