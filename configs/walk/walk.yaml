@@ -26,11 +26,12 @@
 # obliques): no reserve actuators, no pelvis residuals.
 #
 # CONVERGED TO IPOPT'S ACCEPTABLE LEVEL (configs/walk/README.md, "The 3-D walk"): the shipped
-# guess and NLP point are run w4's final point (214.12 J/m; one run on the way, e3, met the full
-# tolerance 1e-4: Solve_Succeeded, 214.1246 J/m); a run is a warm start from it that Ipopt ends
-# at its acceptable level (a scaled error <= 1e-2 in 15 iterations in a row: 23 to 253
-# iterations, 16 to 170 s, in the runs of this session). Its CVODES re-simulation follows the
-# pelvis to 1.05 cm. Made from the kinematic template (no measured data) by the commands below;
+# guess and NLP point are run g1's final point (210.44 J/m at 102.0 m/min, found through the
+# speed sweep: w4's optimum, 214.12 J/m at 106.1 m/min, is a local one; e3 on the way met the
+# full tolerance 1e-4 at 214.1246 J/m); a run is a warm start from it that Ipopt ends at its
+# acceptable level (a scaled error <= 1e-2 in 15 iterations in a row: 23 to 253 iterations,
+# 16 to 170 s, in the runs of this session). Its CVODES re-simulation follows the pelvis to
+# 2.1 mm. Made from the kinematic template (no measured data) by the commands below;
 # s1 to e2 ran with the earlier transcription (50 intervals, the excitations at every mesh
 # point; walk_stage1.yaml includes this task's): add --set 'transcription={type: trapezoidal,
 # intervals: 50}' to each of them to rerun them; s1 to w100 ran before the residual scale and
@@ -72,8 +73,16 @@
 #       --set 'problem.guess={file: "", result: e3, nlp_point: e3_nlp_point_10.csv}'
 #   dynopt run configs/walk/walk.yaml -o w4 \
 #       --set 'problem.guess={file: "", result: w3, nlp_point: w3/nlp_point.csv}'
+# then the speed sweep from w4's point (speed_sweep.yaml: at 1.6667 m/s it found 210.52 J/m,
+# below w4's 214.12) and the free speed again from that point (g1: acceptable level, 68
+# iterations, 49 s):
 #   cp w4/solution.sto configs/walk/walk_guess.sto
 #   cp w4/nlp_point.csv configs/walk/walk_nlp_point.csv
+#   dynopt sweep configs/walk/speed_sweep.yaml -o sw --set solver.max_iterations=800
+#   dynopt run configs/walk/walk.yaml -o g1 --set 'problem.guess={file: "",
+#       result: sw/points/point_3-1.6667, nlp_point: sw/points/point_3-1.6667/nlp_point.csv}'
+#   cp g1/solution.sto configs/walk/walk_guess.sto
+#   cp g1/nlp_point.csv configs/walk/walk_nlp_point.csv
 # (s1 and s2 ran with an earlier map that also mirrored the accelerations, see above; b2, c3,
 # c4 and n1 were stopped by hand after the iterations given; 51 min up to e2 and 65 min for n1
 # and w100 on the 2-core machine shared with other jobs.)

@@ -1,6 +1,6 @@
 // The 3-D walk (configs/walk/walk.yaml: full-body model, 23 dof, 54 muscles) from its shipped
 // guess and NLP point (dynopt's own solution of the task, made by the pipeline in the task
-// file): the run is a warm start that Ipopt ends at its acceptable level, the regularisation
+// file): the run is a warm start that converges within a few iterations, the regularisation
 // stays small, and the walk's metrics hold the issue-12 bands this solution meets (re-simulation
 // within 2 cm, no foot crossing, metabolic rate, a GRF valley below both peaks, swing knee).
 // The bands it misses (speed, stance, GRF peaks, stance knee) are printed, not asserted; the
@@ -21,12 +21,13 @@ using dynopt::testing::slurp;
 
 TEST(Walk3dWarmStart, ShippedPointIsAnAcceptableWalk) {
   dynopt::testing::TempDir dir("walk3d");
-  // capped: Ipopt's acceptable level needs 15 acceptable iterations in a row, which took 23 to
-  // 253 iterations in the runs of walk.yaml's header; the task's own limit is 3000
+  // capped (the task's own limit is 3000): from other points of the same optimum Ipopt needed
+  // 23 to 253 iterations to its acceptable level (15 acceptable iterations in a row)
   const auto s = dynopt::testing::runShippedWarmStart(dir.path, "walk/walk.yaml",
                                                       "--set solver.max_iterations=400");
   ASSERT_FALSE(s.is_null());
   EXPECT_TRUE(s["converged"].get<bool>()) << s["ipopt_status_name"];
+  EXPECT_LE(s["iterations"].get<int>(), 30);  // measured: Solve_Succeeded in 1
   const auto& terms = s["cost_terms"];
   const double objective = s["objective"].get<double>();
   const double reg = terms["excitation_regularisation"].get<double>() +
