@@ -156,11 +156,19 @@ TEST(MusculoskeletalPlant, OutputsJacobianMatchesFiniteDifferences) {
   }
 }
 
-TEST(MusculoskeletalPlant, ImplicitFormDerivativesAndConsistency) {
+namespace {
+/// The small model's options for the implicit form, with a 20 N m reserve on every coordinate.
+MusculoskeletalPlantOptions implicitWithReserves() {
   MusculoskeletalPlantOptions o;
   o.reserve_coordinates = {"*"};
   o.reserve_optimal_force = 20.0;
   o.implicit_multibody = true;
+  return o;
+}
+}  // namespace
+
+TEST(MusculoskeletalPlant, ImplicitFormDerivativesAndConsistency) {
+  MusculoskeletalPlantOptions o = implicitWithReserves();
   MusculoskeletalPlant imp(smallModel(), smallPaths(), o);
   o.implicit_multibody = false;
   MusculoskeletalPlant exp(smallModel(), smallPaths(), o);
@@ -188,10 +196,7 @@ TEST(MusculoskeletalPlant, ImplicitFormDerivativesAndConsistency) {
 }
 
 TEST(MusculoskeletalPlant, ImplicitResidualScaleDividesTheRowsAndTheirJacobian) {
-  MusculoskeletalPlantOptions o;
-  o.reserve_coordinates = {"*"};
-  o.reserve_optimal_force = 20.0;
-  o.implicit_multibody = true;
+  MusculoskeletalPlantOptions o = implicitWithReserves();
   MusculoskeletalPlant unit(smallModel(), smallPaths(), o);
   o.implicit_residual_scale = 8.0;
   MusculoskeletalPlant scaled(smallModel(), smallPaths(), o);
