@@ -54,7 +54,7 @@ StationarityReport stationarity(Nlp& nlp, const std::vector<double>& z,
     rep.max_abs = std::max(rep.max_abs, a);
     sum2 += r[j] * r[j];
     std::string name = nlp.variableName(static_cast<int>(j));
-    name = name.substr(0, name.find('@'));
+    name = name.substr(0, name.find_first_of("@#"));  // x@k (mesh point), u#nodek (node)
     Group& g = groups[name];
     g.max_abs = std::max(g.max_abs, a);
     g.sum2 += r[j] * r[j];

@@ -9,7 +9,8 @@
 /// Ipopt's "dual infeasibility" is \f$\max_j |r_j|\f$ in its own scaled space (its gradient-
 /// based scaling of the objective and of each constraint row multiplies r by the objective's
 /// factor). This report gives the same residual in the NLP's variables, by variable and by
-/// variable group (the name before '@': one state or control over the mesh), so that a user
+/// variable group (the name before '@' or '#': one state or control over the mesh or its
+/// nodes), so that a user
 /// can see which part of a problem holds the dual infeasibility up when a solve stalls. Fixed
 /// variables (equal bounds) are left out of the report (r_j = 0): Ipopt treats them as
 /// parameters and returns no bound multipliers for them.
@@ -21,7 +22,7 @@
 namespace dynopt {
 
 struct StationarityEntry {
-  std::string name;  ///< variable name, or group name (the variable name before '@')
+  std::string name;  ///< variable name, or group name (the variable name before '@' or '#')
   double value = 0.0;  ///< residual r_j (variables); max |r_j| over the group (groups)
   int count = 1;       ///< variables in the group (1 for a variable)
   double share = 0.0;  ///< the group's part of sum r_j^2 (0..1)
@@ -38,7 +39,8 @@ struct StationarityReport {
 };
 
 /// The stationarity residual of `nlp` at (z, lambda, z_lower, z_upper); `top` variables and
-/// groups (and violated constraints) are kept. Throws InternalError when the sizes do not match the NLP.
+/// groups (and violated constraints) are kept. Throws InternalError when the sizes do not
+/// match the NLP.
 StationarityReport stationarity(Nlp& nlp, const std::vector<double>& z,
                                 const std::vector<double>& lambda,
                                 const std::vector<double>& z_lower,

@@ -43,7 +43,7 @@ class Small final : public Nlp {
   const SparsityPattern& jacobianStructure() const override { return jac_; }
   void jacobianValues(const double*, double* v) override { v[0] = v[1] = 1.0; }
   std::string variableName(int j) const override {
-    return j == 2 ? std::string("b") : "a@" + std::to_string(j);
+    return j == 2 ? std::string("b#node0") : "a@" + std::to_string(j);
   }
   std::string constraintName(int) const override { return "c"; }
 
@@ -69,9 +69,9 @@ TEST(Stationarity, ResidualOfAHandComputedPoint) {
   EXPECT_NEAR(rep.rms, std::sqrt((6.25 + 1.5625 + 4.0) / 3.0), 1e-15);
   ASSERT_EQ(rep.largest.size(), 2u);  // the top 2 variables, largest |r| first
   EXPECT_EQ(rep.largest[0].name, "a@0");
-  EXPECT_EQ(rep.largest[1].name, "b");
+  EXPECT_EQ(rep.largest[1].name, "b#node0");
   EXPECT_DOUBLE_EQ(rep.largest[1].value, 2.0);
-  ASSERT_EQ(rep.groups.size(), 2u);  // a (2 variables), b
+  ASSERT_EQ(rep.groups.size(), 2u);  // a (2 variables), b (a node variable)
   EXPECT_EQ(rep.groups[0].name, "a");
   EXPECT_EQ(rep.groups[0].count, 2);
   EXPECT_DOUBLE_EQ(rep.groups[0].value, 2.5);
@@ -81,7 +81,8 @@ TEST(Stationarity, ResidualOfAHandComputedPoint) {
   ASSERT_EQ(rep.violations.size(), 2u);
   EXPECT_EQ(rep.violations[0].name, "c");
   EXPECT_DOUBLE_EQ(rep.violations[0].value, 1.0);
-  EXPECT_EQ(rep.violations[1].name, "bound b");
+  EXPECT_EQ(rep.violations[1].name, "bound b#node0");
+  EXPECT_EQ(rep.groups[1].name, "b");
   EXPECT_NEAR(rep.violations[1].value, 0.2, 1e-15);
 }
 
