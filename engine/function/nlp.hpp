@@ -33,4 +33,9 @@ class Nlp {
   virtual std::string constraintName(int i) const { return "g[" + std::to_string(i) + "]"; }
 };
 
+/// How far each constraint g_i(z) and then each variable z_j lies outside its bounds (m + n
+/// entries, 0 inside; +inf for a constraint that is not finite). maxViolation and the
+/// stationarity report's violations are read off this.
+std::vector<double> distancesOutsideBounds(Nlp& nlp, const double* z);
+
 }  // namespace dynopt

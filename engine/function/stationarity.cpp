@@ -33,7 +33,7 @@ StationarityReport stationarity(Nlp& nlp, const std::vector<double>& z,
                                 const std::vector<double>& z_upper, int top) {
   std::vector<double> r = stationarityResidual(nlp, z, lambda, z_lower, z_upper);
   const size_t n = z.size(), m = lambda.size();
-  std::vector<double> zl(n), zu(n), gl(m), gu(m), g(m);
+  std::vector<double> zl(n), zu(n), gl(m), gu(m);
   nlp.bounds(zl.data(), zu.data(), gl.data(), gu.data());
   // a fixed variable (equal bounds) is a parameter to Ipopt, which returns no bound multipliers
   // for it: its residual says nothing, and it is left out
@@ -73,17 +73,13 @@ StationarityReport stationarity(Nlp& nlp, const std::vector<double>& z,
             [](const StationarityEntry& a, const StationarityEntry& b) { return a.value > b.value; });
   if (rep.groups.size() > keep) rep.groups.resize(keep);
 
-  nlp.constraints(z.data(), g.data());
-  auto outside = [](double v, double lo, double hi) {
-    return std::max({lo - v, v - hi, 0.0});
-  };
+  const std::vector<double> out = distancesOutsideBounds(nlp, z.data());
   std::vector<StationarityEntry> viol;
   for (size_t i = 0; i < m; ++i)
-    if (const double d = outside(g[i], gl[i], gu[i]); d > 0.0)
-      viol.push_back({nlp.constraintName(static_cast<int>(i)), d, 1, 0.0});
+    if (out[i] > 0.0) viol.push_back({nlp.constraintName(static_cast<int>(i)), out[i], 1, 0.0});
   for (size_t j = 0; j < n; ++j)
-    if (const double d = outside(z[j], zl[j], zu[j]); d > 0.0)
-      viol.push_back({"bound " + nlp.variableName(static_cast<int>(j)), d, 1, 0.0});
+    if (out[m + j] > 0.0)
+      viol.push_back({"bound " + nlp.variableName(static_cast<int>(j)), out[m + j], 1, 0.0});
   const size_t nk = std::min(keep, viol.size());
   std::partial_sort(viol.begin(), viol.begin() + static_cast<std::ptrdiff_t>(nk), viol.end(),
                     [](const StationarityEntry& a, const StationarityEntry& b) {

@@ -55,17 +55,8 @@ std::vector<bool> applyGuess(const Trajectory& g, const Problem& problem,
 }
 
 double maxViolation(Nlp& nlp, const double* z) {
-  const int n = nlp.numVariables(), m = nlp.numConstraints();
-  std::vector<double> zl(n), zu(n), gl(m), gu(m), g(m);
-  nlp.bounds(zl.data(), zu.data(), gl.data(), gu.data());
-  nlp.constraints(z, g.data());
-  double v = 0.0;
-  for (int i = 0; i < m; ++i) {
-    if (!std::isfinite(g[i])) return std::numeric_limits<double>::infinity();
-    v = std::max({v, gl[i] - g[i], g[i] - gu[i]});
-  }
-  for (int j = 0; j < n; ++j) v = std::max({v, zl[j] - z[j], z[j] - zu[j]});
-  return v;
+  const std::vector<double> d = distancesOutsideBounds(nlp, z);
+  return d.empty() ? 0.0 : *std::max_element(d.begin(), d.end());
 }
 
 }  // namespace dynopt
